@@ -1,0 +1,43 @@
+# dva: one non-recursive Makefile. Each area of the code keeps its sources and
+# tests in a fragment (*.am) included below, so that work on one area touches
+# only its own fragment.
+ACLOCAL_AMFLAGS = -I m4
+AM_CFLAGS = $(WARN_CFLAGS) -std=gnu11 $(NCURSES_CFLAGS) $(READLINE_CFLAGS) $(BLAS_CFLAGS) \
+	$(LAPACKE_CFLAGS) $(FFTW_CFLAGS) $(NLOPT_CFLAGS) $(SNDFILE_CFLAGS)
+AM_CPPFLAGS = -I$(top_srcdir)/src -DDVA_PKGDATADIR='"$(pkgdatadir)"'
+DVA_LIBS = $(NLOPT_LIBS) $(FFTW_LIBS) $(LAPACKE_LIBS) $(BLAS_LIBS) $(SNDFILE_LIBS) -lm $(AX_PTHREAD_LIBS)
+DVA_UI_LIBS = $(NCURSES_LIBS) $(READLINE_LIBS)
+
+noinst_LIBRARIES = src/libdvacore.a src/libdvaapp.a
+src_libdvacore_a_SOURCES = src/core/err.c src/core/err.h src/core/model.h src/core/absorber.h \
+	src/core/response.h src/core/signal.h
+src_libdvaapp_a_SOURCES =
+
+bin_PROGRAMS = src/dva
+src_dva_SOURCES = src/main.c
+src_dva_LDADD = src/libdvaapp.a src/libdvacore.a $(DVA_UI_LIBS) $(DVA_LIBS)
+
+# Tests: every test speaks TAP (C programs under tests/unit, shell scripts under tests/).
+check_PROGRAMS =
+TESTS =
+EXTRA_DIST = README.md .clang-format scripts share tests/scripts tests/data
+TEST_LIBS = src/libdvaapp.a src/libdvacore.a $(DVA_UI_LIBS) $(DVA_LIBS)
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+TESTS_ENVIRONMENT = export DVA='$(abs_top_builddir)/src/dva' DVA_SRCDIR='$(abs_top_srcdir)' \
+	DVA_BUILDDIR='$(abs_top_builddir)' LC_ALL=C.UTF-8;
+noinst_HEADERS = tests/unit/tap.h
+
+dist_man_MANS = man/dva.1 man/dva.5
+pkgdata_DATA =
+
+include src/core/engine.am
+include src/lang/lang.am
+include src/ui/ui.am
+include src/io/io.am
+include src/core/design.am
+include src/core/comfort.am
+include tests/tests.am
+
+bench: src/dva
+	$(SHELL) $(top_srcdir)/scripts/bench
+.PHONY: bench fuzz

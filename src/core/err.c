@@ -1,0 +1,50 @@
+/* Error messages and checked allocation shared by every layer. */
+#include "err.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int dva_err_set(dva_err *e, const char *fmt, ...)
+{
+	if (e) {
+		va_list ap;
+		va_start(ap, fmt);
+		vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+		va_end(ap);
+	}
+	return -1;
+}
+
+int dva_err_prefix(dva_err *e, const char *fmt, ...)
+{
+	if (e) {
+		char pre[DVA_ERRLEN], old[DVA_ERRLEN];
+		va_list ap;
+		va_start(ap, fmt);
+		vsnprintf(pre, sizeof pre, fmt, ap);
+		va_end(ap);
+		size_t lp = strlen(pre), lo;
+		memcpy(old, e->msg, sizeof old);
+		old[sizeof old - 1] = 0;
+		lo = strlen(old);
+		if (lp > sizeof e->msg - 3)
+			lp = sizeof e->msg - 3;
+		memcpy(e->msg, pre, lp);
+		memcpy(e->msg + lp, ": ", 2);
+		if (lo > sizeof e->msg - lp - 3)
+			lo = sizeof e->msg - lp - 3;
+		memcpy(e->msg + lp + 2, old, lo);
+		e->msg[lp + 2 + lo] = 0;
+	}
+	return -1;
+}
+
+void *dva_xcalloc(size_t n, size_t size, dva_err *e)
+{
+	void *p = calloc(n ? n : 1, size ? size : 1);
+	if (!p)
+		dva_err_set(e, "out of memory (%zu x %zu bytes)", n, size);
+	return p;
+}

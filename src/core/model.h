@@ -1,0 +1,81 @@
+/* The modal model of the host structure: nodes, modes and one shape value per
+ * node and mode for the chosen degree of freedom. Units are SI; frequencies are
+ * stored in Hz. Shapes are stored together with their modal masses
+ * M_j = phi_j' M phi_j (mass-normalised input has M_j = 1). */
+#ifndef DVA_MODEL_H
+#define DVA_MODEL_H
+
+#include <stddef.h>
+
+#include "err.h"
+
+typedef struct dva_node {
+	long label;
+	double x, y, z; /* m */
+} dva_node;
+
+typedef struct dva_model {
+	size_t nn;         /* nodes */
+	size_t nm;         /* modes */
+	dva_node *nodes;   /* nn */
+	double *freq;      /* nm, natural frequency, Hz */
+	double *mass;      /* nm, modal mass M_j, kg */
+	double *zeta;      /* nm, viscous modal damping ratio */
+	double *phi;       /* nn * nm, node-major: phi[i * nm + j] is mode j at node i */
+	size_t *by_label;  /* nn node indices sorted by label, for lookup */
+	char dof;          /* 'z', 'x' or 'y': the DOF the shapes belong to */
+	int mass_assumed;  /* modal masses were missing: shapes taken as mass-normalised */
+	char source[512];  /* where it came from: a file name or a built-in description */
+
+	/* Residual (static) flexibility of the truncated modes among a few nodes,
+	 * optional: nr nodes (indices into nodes) and an nr x nr symmetric matrix
+	 * in m/N, row-major. Both solvers add it to the modal receptance. */
+	size_t nr;
+	size_t *resid_node;
+	double *resid;
+} dva_model;
+
+/* A zeroed model with room for nn nodes and nm modes. */
+dva_model *dva_model_new(size_t nn, size_t nm, dva_err *e);
+void dva_model_free(dva_model *m);
+dva_model *dva_model_copy(const dva_model *m, dva_err *e);
+
+/* Checks every number (finite, f > 0, M > 0, zeta >= 0, unique labels) and
+ * builds the label index. Call after filling a model by hand or from a file. */
+int dva_model_finish(dva_model *m, dva_err *e);
+
+/* Index of the node with this label, or -1. */
+long dva_model_find(const dva_model *m, long label);
+/* Index of the node nearest to (x, y, z); z is ignored when use_z is 0. */
+size_t dva_model_nearest(const dva_model *m, double x, double y, double z, int use_z);
+/* Index of the node where |phi_j| is largest (the first such node). */
+size_t dva_model_antinode(const dva_model *m, size_t j);
+/* max over nodes of |phi_j|. */
+double dva_model_phimax(const dva_model *m, size_t j);
+static inline double dva_model_phi(const dva_model *m, size_t node, size_t mode)
+{
+	return m->phi[node * m->nm + mode];
+}
+
+/* Keeps only the modes whose flag is non-zero (keep has nm entries). */
+int dva_model_keep_modes(dva_model *m, const unsigned char *keep, dva_err *e);
+
+/* Built-in models. */
+dva_model *dva_model_sdof(double f_hz, double mass, double zeta, dva_err *e);
+
+typedef struct dva_plate_spec {
+	double lx, ly;       /* m */
+	double h;            /* thickness, m */
+	double E, nu, rho;   /* Pa, -, kg/m^3 */
+	double zeta;         /* modal damping ratio for every mode */
+	size_t nx, ny;       /* grid of nodes, including the edges */
+	size_t max_modes;    /* keep at most this many modes (0: no limit) */
+	double fmax;         /* keep modes up to this frequency, Hz (0: no limit) */
+} dva_plate_spec;
+
+/* Simply supported Kirchhoff plate: w_mn = pi^2 (m^2/lx^2 + n^2/ly^2) sqrt(D/(rho h)),
+ * D = E h^3 / (12 (1 - nu^2)), phi_mn = sin(m pi x/lx) sin(n pi y/ly),
+ * M_mn = rho h lx ly / 4. Nodes are labelled 1.. row by row (x fastest). */
+dva_model *dva_model_plate(const dva_plate_spec *s, dva_err *e);
+
+#endif

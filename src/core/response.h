@@ -1,0 +1,58 @@
+/* The frequency response of the structure with point absorbers, by modal
+ * superposition. Two solvers that must agree to rounding:
+ *  - fast: receptance coupling at the attachment points,
+ *    H_c = H_oi - H_oP (H_PP + diag R)^-1 H_Pi, R_n = 1/(k_n + i w c_n) - 1/(w^2 m_n),
+ *    O(J N^2 + N^3) per frequency;
+ *  - full: the paper's (J+N) modal system, Eq. (5)-(6), solved with LAPACKE.
+ * Modal receptance: H_xy = sum_j phi_j(x) phi_j(y) / (M_j (w_j^2 - w^2 + 2 i zeta_j w_j w)),
+ * plus the model's residual flexibility where it has one. */
+#ifndef DVA_RESPONSE_H
+#define DVA_RESPONSE_H
+
+#include <complex.h>
+#include <stddef.h>
+
+#include "absorber.h"
+#include "err.h"
+#include "model.h"
+
+#define DVA_MAX_INPUTS 64
+
+typedef enum dva_resp_kind {
+	DVA_RECEPTANCE,       /* displacement / force, m/N */
+	DVA_MOBILITY,         /* velocity / force, m/(N s) */
+	DVA_ACCELERANCE,      /* acceleration / force, m/(N s^2) */
+	DVA_TRANSMISSIBILITY  /* output acceleration / input acceleration */
+} dva_resp_kind;
+
+typedef enum dva_solver { DVA_SOLVER_FAST, DVA_SOLVER_FULL } dva_solver;
+
+typedef struct dva_excitation {
+	size_t nin;
+	size_t in[DVA_MAX_INPUTS]; /* input node indices */
+	int motion;   /* 0: unit harmonic force at every input node;
+	                 1: prescribed equal motion at the input nodes */
+	size_t out;   /* output node index */
+	dva_resp_kind kind;
+} dva_excitation;
+
+/* Response at nf frequencies (Hz) into H (nf values). Only absorbers with on
+ * set take part. For transmissibility with force input the result is
+ * H_oi / H_ii, where H_ii is the mean response of the input nodes under the
+ * same forces; with motion input it is the output over the prescribed motion. */
+int dva_response(const dva_model *m, const dva_absorber *a, size_t na,
+                 const dva_excitation *x, dva_solver solver,
+                 const double *f_hz, size_t nf, double complex *H, dva_err *e);
+
+/* Frequency grids. */
+typedef struct dva_grid {
+	double fmin, fmax; /* Hz */
+	double step;       /* Hz, used when points is 0 and log is 0 */
+	size_t points;     /* number of points, inclusive of both ends */
+	int log;           /* logarithmic spacing (needs points, or step read as points per decade) */
+} dva_grid;
+
+/* Allocates *f and fills it; *nf is its length. */
+int dva_grid_make(const dva_grid *g, double **f, size_t *nf, dva_err *e);
+
+#endif

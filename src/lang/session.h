@@ -1,0 +1,159 @@
+/* The session: the only state of dva. Model, absorbers, excitation, grid,
+ * settings and the last results. Commands run transactionally against it: a
+ * snapshot before exec, a rollback when exec fails.
+ *
+ * Ownership rules for anyone adding a field:
+ *  - plain values are copied by the snapshot automatically (struct copy);
+ *  - the model and the signal are immutable once made: a command that changes
+ *    them builds a new one and assigns it; the snapshot keeps the old pointer
+ *    and commit/rollback free whichever one lost;
+ *  - every other owned array must be deep-copied in dva_session_snapshot and
+ *    freed in dva_snapshot_drop (see session.c). */
+#ifndef DVA_SESSION_H
+#define DVA_SESSION_H
+
+#include <complex.h>
+#include <signal.h>
+#include <stdio.h>
+
+#include "../core/absorber.h"
+#include "../core/model.h"
+#include "../core/response.h"
+#include "../core/signal.h"
+#include "command.h"
+#include "table.h"
+
+typedef struct dva_session dva_session;
+
+/* The face dva shows: plain stdout, the TUI, a test harness. */
+typedef struct dva_frontend {
+	/* text output of commands (already formatted, may hold several lines) */
+	void (*print)(struct dva_frontend *fe, const char *text);
+	/* error and warning messages */
+	void (*error)(struct dva_frontend *fe, const char *text);
+	/* a table in the session's format */
+	void (*table)(struct dva_frontend *fe, const dva_session *s, const dva_table *t);
+	/* plot the session's curves: how = "ascii" | "gnuplot", file may be NULL */
+	int (*plot)(struct dva_frontend *fe, dva_session *s, const char *how, const char *file,
+	            const char *title, dva_err *e);
+	/* progress of a long job, frac in [0, 1]; what names the job */
+	void (*progress)(struct dva_frontend *fe, const char *what, double frac);
+	/* a pause in a teaching script: the TUI waits for a key, batch does nothing */
+	void (*pause)(struct dva_frontend *fe, const char *text);
+	void *data;
+} dva_frontend;
+
+/* A stored curve for plotting (sweep points and the like). */
+typedef struct dva_curve {
+	char label[64];
+	size_t n;
+	double *f;               /* Hz */
+	double complex *H;
+} dva_curve;
+
+struct dva_session {
+	/* model and where it came from */
+	dva_model *model;             /* NULL until one is made or loaded */
+	char *model_cmds;             /* the commands that built the model, one per line (save session) */
+
+	/* absorbers */
+	dva_absorber *abs;
+	size_t na, cap;
+
+	/* excitation, by node labels (resolved against the model when used) */
+	long in_label[DVA_MAX_INPUTS];
+	size_t nin;                   /* 0: not set yet */
+	int motion;
+	long out_label;
+	int has_out;
+	dva_resp_kind kind;
+
+	/* frequency grid and band */
+	dva_grid grid;
+	double band_lo, band_hi;      /* both 0: the whole grid */
+
+	/* settings */
+	dva_format format;
+	dva_solver solver;
+	int timer;
+	int allow_shell;              /* set from the command line only */
+
+	/* signals (comfort) */
+	dva_signal *signal;
+
+	/* stored curves (sweeps); owned */
+	dva_curve *curves;
+	size_t ncurves;
+
+	/* the frontend and the interrupt flag (SIGINT sets it; long jobs poll it) */
+	dva_frontend *fe;
+	volatile sig_atomic_t *interrupt;
+
+	/* where the current command comes from, for messages */
+	const char *cur_file;
+};
+
+dva_session *dva_session_new(dva_frontend *fe);
+void dva_session_free(dva_session *s);
+
+/* Output helpers (through the frontend). */
+void dva_out(dva_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void dva_warn(dva_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void dva_emit_table(dva_session *s, const dva_table *t);
+int dva_interrupted(const dva_session *s);
+
+/* Replaces the model (the session takes ownership); resets what depended on
+ * the old one: absorbers, excitation and stored curves. cmd is the command
+ * text that built it (kept for save session). */
+void dva_session_set_model(dva_session *s, dva_model *m, const char *cmd);
+/* Appends a command that modified the model (modes keep, modes damping). */
+void dva_session_model_cmd(dva_session *s, const char *cmd);
+
+/* Fails with a message unless a model is loaded. */
+int dva_need_model(dva_ctx *c);
+/* Resolves the excitation against the model; defaults: input at the first
+ * node, output at the first node, force, receptance. */
+int dva_session_excitation(const dva_session *s, dva_excitation *x, dva_err *e);
+/* The frequency grid (allocated); the default grid spans the model's modes. */
+int dva_session_freqs(const dva_session *s, double **f, size_t *nf, dva_err *e);
+/* The band [lo, hi] in Hz: the set band or the whole grid. */
+void dva_session_band(const dva_session *s, const double *f, size_t nf, double *lo, double *hi);
+/* Response without (bare) and with the active absorbers over the grid. Any
+ * pointer may be NULL. Allocates *f, *bare, *dva. */
+int dva_session_curves(const dva_session *s, double **f, size_t *nf, double complex **bare,
+                       double complex **dva, dva_err *e);
+/* Finds an absorber by name; -1 when none. */
+long dva_session_find_abs(const dva_session *s, const char *name);
+
+/* Stored curves. */
+void dva_session_clear_curves(dva_session *s);
+int dva_session_add_curve(dva_session *s, const char *label, const double *f, const double complex *H,
+                          size_t n, dva_err *e);
+
+/* Transactions. */
+typedef struct dva_snapshot {
+	dva_session saved;
+} dva_snapshot;
+int dva_session_snapshot(const dva_session *s, dva_snapshot *snap, dva_err *e);
+void dva_session_commit(dva_session *s, dva_snapshot *snap);
+void dva_session_rollback(dva_session *s, dva_snapshot *snap);
+
+/* Running commands. */
+typedef struct dva_run_opts {
+	int keep_going;      /* report errors and go on */
+	void (*journal)(void *data, const char *cmd); /* called after each successful command */
+	void *journal_data;
+} dva_run_opts;
+
+/* Runs text (a script, a -c string, a prompt line) command by command.
+ * Errors are reported through the frontend as FILE:LINE:COL: message, the
+ * line and a caret. Returns 0 if all went well, 1 if a command failed, 2 when
+ * `quit` was given (and stops there). */
+int dva_run_text(dva_session *s, const char *text, const char *file, const dva_run_opts *o);
+/* Runs a file. */
+int dva_run_file(dva_session *s, const char *path, const dva_run_opts *o);
+
+/* Formats the session as a replayable script (save session). Returns malloc'd text. */
+char *dva_session_script(const dva_session *s);
+
+#endif
