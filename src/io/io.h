@@ -1,0 +1,48 @@
+/* Readers and writers of model and signal files. Each reader fills core
+ * structs and reports errors as "FILE:LINE: what was expected"; on error
+ * nothing is returned (the caller's previous model stays). */
+#ifndef DVA_IO_H
+#define DVA_IO_H
+
+#include <stdio.h>
+
+#include "../core/err.h"
+#include "../core/model.h"
+#include "../core/signal.h"
+
+typedef struct dva_load_opts {
+	const char *format;  /* NULL: from the file name or its contents */
+	char dof;            /* 'z' (default), 'x', 'y' */
+	double length_unit;  /* factor to metres for coordinates when the file has none (1, or 1e-3 for mm) */
+	long mode_lo, mode_hi;   /* 1-based inclusive mode range, 0: all */
+	/* progress on long loads, frac in [0,1]; may be NULL */
+	void (*progress)(void *data, double frac);
+	void *progress_data;
+	volatile int *cancel; /* non-zero: stop (may be NULL) */
+} dva_load_opts;
+
+void dva_load_opts_init(dva_load_opts *o);
+
+/* Loads a model; path2 (may be NULL) is a second file holding the shapes
+ * when nodes and shapes come separately. */
+dva_model *dva_io_load_model(const char *path, const char *path2, const dva_load_opts *o, dva_err *e);
+/* Writes a model; format NULL: from the file extension. Atomic (temp + rename). */
+int dva_io_export_model(const dva_model *m, const char *path, const char *format, dva_err *e);
+
+typedef struct dva_signal_opts {
+	const char *format;      /* NULL: from the file name or its contents */
+	const char *columns[DVA_MAX_AXES]; /* column numbers (from 1) or header names; NULL-terminated; none: all */
+	double rate;             /* Hz, 0: from a time column or the file */
+	char axis[DVA_MAX_AXES]; /* axis per selected column, 0: z for one column, x y z for three */
+	int at_output;
+} dva_signal_opts;
+
+void dva_signal_opts_init(dva_signal_opts *o);
+dva_signal *dva_io_load_signal(const char *path, const dva_signal_opts *o, dva_err *e);
+
+/* Writes data to path through a temporary file in the same directory and a
+ * rename, so a failed write never leaves a half-written user file. */
+typedef int (*dva_write_fn)(FILE *f, const void *data, dva_err *e);
+int dva_write_atomic(const char *path, dva_write_fn fn, const void *data, dva_err *e);
+
+#endif
