@@ -33,6 +33,8 @@ typedef struct dva_model {
 	size_t nr;
 	size_t *resid_node;
 	double *resid;
+
+	int refs;          /* owners in the session layer (snapshots share models); the core ignores it */
 } dva_model;
 
 /* A zeroed model with room for nn nodes and nm modes. */

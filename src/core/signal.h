@@ -17,6 +17,7 @@ typedef struct dva_signal {
 	char name[DVA_MAX_AXES][64];  /* column or channel name */
 	int at_output;                /* 0: measured at the input nodes, 1: at the output */
 	char source[512];
+	int refs;                     /* owners in the session layer; the core ignores it */
 } dva_signal;
 
 dva_signal *dva_signal_new(size_t n, size_t naxes, double rate, dva_err *e);
