@@ -13,8 +13,17 @@
 typedef struct dva_load_opts {
 	const char *format;  /* NULL: from the file name or its contents */
 	char dof;            /* 'z' (default), 'x', 'y' */
+	int dof_given;       /* the user chose dof (a file holding one DOF must then match) */
 	double length_unit;  /* factor to metres for coordinates when the file has none (1, or 1e-3 for mm) */
-	long mode_lo, mode_hi;   /* 1-based inclusive mode range, 0: all */
+	long mode_lo, mode_hi;   /* 1-based inclusive mode range, 0: all (the k-th mode in the file) */
+	const long *nodes;   /* node subset by label (nnodes of them), NULL: all nodes */
+	size_t nnodes;
+	/* static load cases of a residual-flexibility file: the label of the
+	 * node that carries the unit load in each case, in order (frd, pch) */
+	const long *load_nodes;
+	size_t nload_nodes;
+	/* notes and warnings that do not stop the load (may be NULL) */
+	void (*warn)(void *data, const char *msg);
 	/* progress on long loads, frac in [0,1]; may be NULL */
 	void (*progress)(void *data, double frac);
 	void *progress_data;
@@ -28,6 +37,23 @@ void dva_load_opts_init(dva_load_opts *o);
 dva_model *dva_io_load_model(const char *path, const char *path2, const dva_load_opts *o, dva_err *e);
 /* Writes a model; format NULL: from the file extension. Atomic (temp + rename). */
 int dva_io_export_model(const dva_model *m, const char *path, const char *format, dva_err *e);
+
+/* The format a file would be read as ("dva", "csv", "frd", "pch", "uff",
+ * "dvam"), from o->format, the extension or the first bytes; NULL (and e
+ * filled) when none fits. */
+const char *dva_io_model_format(const char *path, const dva_load_opts *o, dva_err *e);
+
+/* Residual flexibility. Reads a static flexibility matrix G (m/N) over a few
+ * node labels — a CSV matrix (header "label,L1,L2,...", one row per label),
+ * a dva model file's residual section, or a CalculiX .frd of static load
+ * cases with unit loads at o->load_nodes — subtracts the retained modes'
+ * static part sum_j phi_j(a) phi_j(b) / (M_j w_j^2) and returns a copy of m
+ * carrying the remainder in nr / resid_node / resid. NULL on error (m is
+ * untouched). */
+dva_model *dva_io_load_residual(const dva_model *m, const char *path, const dva_load_opts *o, dva_err *e);
+/* The same from a matrix already in memory: labels[n], G row-major n x n. */
+dva_model *dva_model_with_flexibility(const dva_model *m, const long *labels, size_t n,
+                                      const double *G, const char *what, dva_err *e);
 
 typedef struct dva_signal_opts {
 	const char *format;      /* NULL: from the file name or its contents */

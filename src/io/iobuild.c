@@ -1,0 +1,542 @@
+/* Shared reading machinery of src/io: a line reader that keeps line numbers
+ * (CRLF, no final newline, NUL bytes), strict number fields with the Fortran
+ * quirks real solvers write, and the model builder that applies the load
+ * options identically for every format. */
+#include "iofmt.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+int dva_isdigit(int c)
+{
+	return c >= '0' && c <= '9';
+}
+
+/* ---- lines ---- */
+
+int dva_lines_open(dva_lines *L, const char *path, const dva_load_opts *o, dva_err *e)
+{
+	memset(L, 0, sizeof *L);
+	L->path = path;
+	L->o = o;
+	L->size = -1;
+	L->f = fopen(path, "rb");
+	if (!L->f)
+		return dva_err_set(e, "%s: cannot open: %s", path, strerror(errno));
+	if (fseek(L->f, 0, SEEK_END) == 0) {
+		L->size = ftell(L->f);
+		rewind(L->f);
+	}
+	return 0;
+}
+
+int dva_lines_next(dva_lines *L, dva_err *e)
+{
+	size_t n = 0;
+	int c;
+	while ((c = getc(L->f)) != EOF) {
+		if (n + 2 > L->cap) {
+			size_t cap = L->cap ? 2 * L->cap : 256;
+			char *b = realloc(L->buf, cap);
+			if (!b)
+				return dva_err_set(e, "%s:%ld: out of memory", L->path, L->line + 1);
+			L->buf = b;
+			L->cap = cap;
+		}
+		if (c == '\n')
+			break;
+		if (c == 0)
+			return dva_err_set(e, "%s:%ld:%zu: binary data (a NUL byte) in a text file", L->path,
+			                   L->line + 1, n + 1);
+		L->buf[n++] = (char)c;
+	}
+	if (ferror(L->f))
+		return dva_err_set(e, "%s:%ld: read error: %s", L->path, L->line + 1, strerror(errno));
+	if (c == EOF && n == 0)
+		return 0;
+	if (n && L->buf[n - 1] == '\r')
+		n--;
+	L->buf[n] = 0;
+	L->len = n;
+	L->line++;
+	if (L->o && (++L->tick & 0xfff) == 0) {
+		if (L->o->cancel && *L->o->cancel)
+			return dva_err_set(e, "%s:%ld: interrupted", L->path, L->line);
+		if (L->o->progress && L->size > 0)
+			L->o->progress(L->o->progress_data, (double)ftell(L->f) / (double)L->size);
+	}
+	return 1;
+}
+
+void dva_lines_close(dva_lines *L)
+{
+	if (L->f)
+		fclose(L->f);
+	free(L->buf);
+	L->f = NULL;
+	L->buf = NULL;
+}
+
+int dva_lerr(dva_err *e, const dva_lines *L, size_t col, const char *fmt, ...)
+{
+	char msg[DVA_ERRLEN];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	if (col)
+		return dva_err_set(e, "%s:%ld:%zu: %s", L->path, L->line, col, msg);
+	return dva_err_set(e, "%s:%ld: %s", L->path, L->line, msg);
+}
+
+void dva_io_warn(const dva_load_opts *o, const char *fmt, ...)
+{
+	if (!o || !o->warn)
+		return;
+	char msg[DVA_ERRLEN];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	o->warn(o->progress_data, msg);
+}
+
+/* ---- numbers ---- */
+
+int dva_parse_field(const char *s, size_t n, double *v)
+{
+	char buf[80];
+	while (n && (*s == ' ' || *s == '\t')) {
+		s++;
+		n--;
+	}
+	while (n && (s[n - 1] == ' ' || s[n - 1] == '\t'))
+		n--;
+	if (n == 0 || n >= sizeof buf - 2)
+		return -1;
+	/* copy, checking the shape: sign, digits, point, digits, exponent */
+	size_t i = 0, k = 0, digits = 0;
+	if (s[i] == '+' || s[i] == '-')
+		buf[k++] = s[i++];
+	while (i < n && dva_isdigit((unsigned char)s[i])) {
+		buf[k++] = s[i++];
+		digits++;
+	}
+	if (i < n && s[i] == '.') {
+		buf[k++] = s[i++];
+		while (i < n && dva_isdigit((unsigned char)s[i])) {
+			buf[k++] = s[i++];
+			digits++;
+		}
+	}
+	if (!digits)
+		return -1;
+	if (i < n) {
+		/* exponent: E e D d, or a bare sign (Fortran drops the letter for 3-digit exponents) */
+		if (s[i] == 'E' || s[i] == 'e' || s[i] == 'D' || s[i] == 'd') {
+			i++;
+		} else if (s[i] != '+' && s[i] != '-') {
+			return -1;
+		}
+		buf[k++] = 'e';
+		if (i < n && (s[i] == '+' || s[i] == '-'))
+			buf[k++] = s[i++];
+		size_t ed = 0;
+		while (i < n && dva_isdigit((unsigned char)s[i])) {
+			buf[k++] = s[i++];
+			ed++;
+		}
+		if (!ed || i != n)
+			return -1;
+	}
+	buf[k] = 0;
+	errno = 0;
+	char *end;
+	double x = strtod(buf, &end);
+	if (*end || !isfinite(x))
+		return -1;
+	if (errno == ERANGE && fabs(x) > 1)
+		return -1;
+	*v = x; /* underflow to 0 or a denormal is harmless */
+	return 0;
+}
+
+int dva_parse_long(const char *s, size_t n, long *v)
+{
+	while (n && (*s == ' ' || *s == '\t')) {
+		s++;
+		n--;
+	}
+	while (n && (s[n - 1] == ' ' || s[n - 1] == '\t'))
+		n--;
+	if (n == 0 || n > 20)
+		return -1;
+	size_t i = 0;
+	int neg = 0;
+	if (s[0] == '+' || s[0] == '-') {
+		neg = s[0] == '-';
+		i++;
+	}
+	if (i == n)
+		return -1;
+	long x = 0;
+	for (; i < n; i++) {
+		if (!dva_isdigit((unsigned char)s[i]))
+			return -1;
+		int d = s[i] - '0';
+		if (x > (LONG_MAX - d) / 10)
+			return -1;
+		x = x * 10 + d;
+	}
+	*v = neg ? -x : x;
+	return 0;
+}
+
+size_t dva_split(char *line, int comma, char **w, size_t *col, size_t max)
+{
+	size_t nw = 0;
+	char *p = line;
+	if (!comma) {
+		while (*p) {
+			while (*p == ' ' || *p == '\t')
+				p++;
+			if (!*p)
+				break;
+			if (nw < max) {
+				w[nw] = p;
+				col[nw] = (size_t)(p - line);
+			}
+			nw++;
+			while (*p && *p != ' ' && *p != '\t')
+				p++;
+			if (*p)
+				*p++ = 0;
+		}
+		return nw < max ? nw : max;
+	}
+	for (;;) {
+		char *start = p;
+		while (*p && *p != ',')
+			p++;
+		char *end = p;
+		int last = !*p;
+		char *a = start;
+		while (a < end && (*a == ' ' || *a == '\t'))
+			a++;
+		char *b = end;
+		while (b > a && (b[-1] == ' ' || b[-1] == '\t'))
+			b--;
+		*b = 0;
+		if (nw < max) {
+			w[nw] = a;
+			col[nw] = (size_t)(a - line);
+		}
+		nw++;
+		if (last)
+			break;
+		p = end + 1;
+	}
+	return nw < max ? nw : max;
+}
+
+/* ---- model builder ---- */
+
+void dva_mb_init(dva_mb *b, const char *path, const dva_load_opts *o)
+{
+	memset(b, 0, sizeof *b);
+	b->path = path;
+	b->o = o;
+	b->cur = -1;
+}
+
+void dva_mb_free(dva_mb *b)
+{
+	free(b->nodes);
+	free(b->hkey);
+	free(b->hval);
+	free(b->freq);
+	free(b->mass);
+	free(b->zeta);
+	for (size_t j = 0; j < b->nm; j++)
+		free(b->shape[j]);
+	free(b->shape);
+	free(b->lenshape);
+	free(b->rlab);
+	free(b->resid);
+	memset(b, 0, sizeof *b);
+}
+
+static size_t hash_label(long label, size_t cap)
+{
+	uint64_t h = (uint64_t)label * 0x9E3779B97F4A7C15ull;
+	return (size_t)(h >> 17) & (cap - 1);
+}
+
+static int rehash(dva_mb *b, dva_err *e)
+{
+	size_t cap = b->hcap ? 2 * b->hcap : 1024;
+	long *k = malloc(cap * sizeof *k);
+	size_t *v = calloc(cap, sizeof *v);
+	if (!k || !v) {
+		free(k);
+		free(v);
+		return dva_err_set(e, "%s: out of memory", b->path);
+	}
+	for (size_t i = 0; i < b->nn; i++) {
+		size_t h = hash_label(b->nodes[i].label, cap);
+		while (v[h])
+			h = (h + 1) & (cap - 1);
+		k[h] = b->nodes[i].label;
+		v[h] = i + 1;
+	}
+	free(b->hkey);
+	free(b->hval);
+	b->hkey = k;
+	b->hval = v;
+	b->hcap = cap;
+	return 0;
+}
+
+long dva_mb_find(const dva_mb *b, long label)
+{
+	if (!b->hcap)
+		return -1;
+	for (size_t h = hash_label(label, b->hcap); b->hval[h]; h = (h + 1) & (b->hcap - 1))
+		if (b->hkey[h] == label)
+			return (long)b->hval[h] - 1;
+	return -1;
+}
+
+int dva_mb_node(dva_mb *b, long label, double x, double y, double z, dva_err *e)
+{
+	if (dva_mb_find(b, label) >= 0)
+		return dva_err_set(e, "node %ld given twice", label);
+	if (b->nn == b->capn) {
+		size_t cap = b->capn ? 2 * b->capn : 64;
+		dva_node *n = realloc(b->nodes, cap * sizeof *n);
+		if (!n)
+			return dva_err_set(e, "out of memory");
+		b->nodes = n;
+		b->capn = cap;
+	}
+	if (2 * (b->nn + 1) > b->hcap && rehash(b, e))
+		return -1;
+	double u = b->o ? b->o->length_unit : 1.0;
+	b->nodes[b->nn] = (dva_node){label, x * u, y * u, z * u};
+	size_t h = hash_label(label, b->hcap);
+	while (b->hval[h])
+		h = (h + 1) & (b->hcap - 1);
+	b->hkey[h] = label;
+	b->hval[h] = ++b->nn;
+	return 0;
+}
+
+int dva_mb_mode(dva_mb *b, double f_hz, double mass, double zeta, dva_err *e)
+{
+	long k = ++b->seen;
+	const dva_load_opts *o = b->o;
+	if (o && ((o->mode_lo && k < o->mode_lo) || (o->mode_hi && k > o->mode_hi))) {
+		b->cur = -1;
+		return 0;
+	}
+	if (b->nm == b->capm) {
+		size_t cap = b->capm ? 2 * b->capm : 16;
+		double *f = realloc(b->freq, cap * sizeof *f);
+		if (f)
+			b->freq = f;
+		double *m = realloc(b->mass, cap * sizeof *m);
+		if (m)
+			b->mass = m;
+		double *z = realloc(b->zeta, cap * sizeof *z);
+		if (z)
+			b->zeta = z;
+		double **s = realloc(b->shape, cap * sizeof *s);
+		if (s)
+			b->shape = s;
+		size_t *l = realloc(b->lenshape, cap * sizeof *l);
+		if (l)
+			b->lenshape = l;
+		if (!f || !m || !z || !s || !l)
+			return dva_err_set(e, "out of memory");
+		b->capm = cap;
+	}
+	size_t j = b->nm++;
+	b->freq[j] = f_hz;
+	b->mass[j] = mass;
+	b->zeta[j] = zeta;
+	b->shape[j] = NULL;
+	b->lenshape[j] = 0;
+	b->cur = (int)j;
+	return 1;
+}
+
+int dva_mb_set(dva_mb *b, size_t j, size_t i, double v, dva_err *e)
+{
+	if (i >= b->lenshape[j]) {
+		size_t len = b->lenshape[j] ? b->lenshape[j] : 64;
+		while (len <= i)
+			len *= 2;
+		if (len < b->nn)
+			len = b->nn;
+		double *s = realloc(b->shape[j], len * sizeof *s);
+		if (!s)
+			return dva_err_set(e, "out of memory");
+		for (size_t k = b->lenshape[j]; k < len; k++)
+			s[k] = NAN;
+		b->shape[j] = s;
+		b->lenshape[j] = len;
+	}
+	if (!isnan(b->shape[j][i]))
+		return -3;
+	b->shape[j][i] = v;
+	return 0;
+}
+
+int dva_mb_value(dva_mb *b, long label, double v, int add, dva_err *e)
+{
+	if (b->cur < 0)
+		return 0;
+	long i = dva_mb_find(b, label);
+	if (i < 0) {
+		if (!add)
+			return -2;
+		if (dva_mb_node(b, label, 0, 0, 0, e))
+			return -1;
+		i = (long)b->nn - 1;
+	}
+	return dva_mb_set(b, (size_t)b->cur, (size_t)i, v, e);
+}
+
+static int cmp_long(const void *a, const void *b)
+{
+	long x = *(const long *)a, y = *(const long *)b;
+	return (x > y) - (x < y);
+}
+
+dva_model *dva_mb_finish(dva_mb *b, char dof, dva_err *e)
+{
+	const dva_load_opts *o = b->o;
+	if (b->nn == 0) {
+		dva_err_set(e, "%s: no nodes", b->path);
+		return NULL;
+	}
+	if (b->nm == 0) {
+		if (b->seen)
+			dva_err_set(e, "%s: the mode range %ld..%ld keeps none of the %ld modes", b->path,
+			            o ? o->mode_lo : 0, o ? o->mode_hi : 0, b->seen);
+		else
+			dva_err_set(e, "%s: no modes", b->path);
+		return NULL;
+	}
+	if (o && o->mode_lo > b->seen) {
+		dva_err_set(e, "%s: mode range starts at %ld but the file has %ld modes", b->path, o->mode_lo,
+		            b->seen);
+		return NULL;
+	}
+	/* which nodes to keep */
+	size_t nn = b->nn;
+	size_t *idx = malloc(nn * sizeof *idx);
+	if (!idx) {
+		dva_err_set(e, "out of memory");
+		return NULL;
+	}
+	if (o && o->nodes && o->nnodes) {
+		long *want = malloc(o->nnodes * sizeof *want);
+		if (!want) {
+			free(idx);
+			dva_err_set(e, "out of memory");
+			return NULL;
+		}
+		memcpy(want, o->nodes, o->nnodes * sizeof *want);
+		qsort(want, o->nnodes, sizeof *want, cmp_long);
+		for (size_t k = 0; k < o->nnodes; k++)
+			if (dva_mb_find(b, want[k]) < 0) {
+				dva_err_set(e, "%s: node %ld (asked for in nodes) is not in the file", b->path, want[k]);
+				free(want);
+				free(idx);
+				return NULL;
+			}
+		nn = 0;
+		for (size_t i = 0; i < b->nn; i++)
+			if (bsearch(&b->nodes[i].label, want, o->nnodes, sizeof *want, cmp_long))
+				idx[nn++] = i;
+		free(want);
+	} else {
+		for (size_t i = 0; i < nn; i++)
+			idx[i] = i;
+	}
+	/* every kept node needs a value in every kept mode */
+	for (size_t j = 0; j < b->nm; j++)
+		for (size_t k = 0; k < nn; k++) {
+			size_t i = idx[k];
+			if (i >= b->lenshape[j] || isnan(b->shape[j][i])) {
+				dva_err_set(e, "%s: mode %zu has no value at node %ld", b->path, j + 1, b->nodes[i].label);
+				free(idx);
+				return NULL;
+			}
+		}
+	dva_model *m = dva_model_new(nn, b->nm, e);
+	if (!m) {
+		free(idx);
+		return NULL;
+	}
+	int assumed = 0;
+	for (size_t k = 0; k < nn; k++)
+		m->nodes[k] = b->nodes[idx[k]];
+	for (size_t j = 0; j < b->nm; j++) {
+		m->freq[j] = b->freq[j];
+		m->zeta[j] = b->zeta[j];
+		if (isnan(b->mass[j]) || b->mass[j] == 0) {
+			m->mass[j] = 1.0;
+			assumed = 1;
+		} else {
+			m->mass[j] = b->mass[j];
+		}
+		for (size_t k = 0; k < nn; k++)
+			m->phi[k * b->nm + j] = b->shape[j][idx[k]];
+	}
+	m->dof = dof;
+	m->mass_assumed = assumed;
+	/* the residual, over the kept nodes */
+	if (b->nr) {
+		m->resid_node = calloc(b->nr, sizeof *m->resid_node);
+		m->resid = calloc(b->nr * b->nr, sizeof *m->resid);
+		if (!m->resid_node || !m->resid) {
+			dva_err_set(e, "out of memory");
+			goto fail;
+		}
+		m->nr = b->nr;
+		for (size_t a = 0; a < b->nr; a++) {
+			size_t k;
+			for (k = 0; k < nn; k++)
+				if (m->nodes[k].label == b->rlab[a])
+					break;
+			if (k == nn) {
+				dva_err_set(e, "%s: residual node %ld is not among the loaded nodes", b->path, b->rlab[a]);
+				goto fail;
+			}
+			m->resid_node[a] = k;
+		}
+		memcpy(m->resid, b->resid, b->nr * b->nr * sizeof *m->resid);
+	}
+	free(idx);
+	idx = NULL;
+	if (dva_model_finish(m, e)) {
+		dva_err_prefix(e, "%s", b->path);
+		goto fail;
+	}
+	if (assumed)
+		dva_io_warn(o, "%s: modal masses missing or zero: shapes taken as mass-normalised (M = 1)",
+		            b->path);
+	return m;
+fail:
+	free(idx);
+	dva_model_free(m);
+	return NULL;
+}

@@ -1,0 +1,127 @@
+/* Internals shared by the readers and writers of src/io: the format table
+ * (formats.def), a line reader that counts lines, strict number fields, and
+ * a model builder that applies the load options (mode range, node subset,
+ * units, missing modal masses) the same way for every format. */
+#ifndef DVA_IOFMT_H
+#define DVA_IOFMT_H
+
+#include <stdio.h>
+
+#include "io.h"
+
+/* One format. load reads path (and path2 when the format takes a second
+ * file); write prints the whole model to f (dva_write_atomic does the file);
+ * sniff says whether the first bytes of a file look like this format. Any of
+ * the three may be NULL. */
+typedef dva_model *(*dva_fmt_load_fn)(const char *path, const char *path2, const dva_load_opts *o,
+                                      dva_err *e);
+typedef int (*dva_fmt_write_fn)(FILE *f, const dva_model *m, dva_err *e);
+typedef int (*dva_fmt_sniff_fn)(const char *head, size_t n);
+
+typedef struct dva_format {
+	const char *name;
+	const char *exts; /* space-separated, with the dot: ".dvm .model" */
+	dva_fmt_load_fn load;
+	dva_fmt_write_fn write;
+	dva_fmt_sniff_fn sniff;
+} dva_format;
+
+/* Every format's functions; formats.def lists them in the table. A new
+ * format (the universal-file reader) declares its functions here, or in its
+ * own header included here, and adds one line to formats.def. */
+dva_model *dva_dvm_load(const char *path, const char *path2, const dva_load_opts *o, dva_err *e);
+int dva_dvm_write(FILE *f, const dva_model *m, dva_err *e);
+int dva_dvm_sniff(const char *head, size_t n);
+dva_model *dva_csv_load(const char *path, const char *path2, const dva_load_opts *o, dva_err *e);
+int dva_csv_write(FILE *f, const dva_model *m, dva_err *e);
+int dva_csv_sniff(const char *head, size_t n);
+dva_model *dva_frd_load(const char *path, const char *path2, const dva_load_opts *o, dva_err *e);
+int dva_frd_write(FILE *f, const dva_model *m, dva_err *e);
+int dva_frd_sniff(const char *head, size_t n);
+dva_model *dva_pch_load(const char *path, const char *path2, const dva_load_opts *o, dva_err *e);
+int dva_pch_write(FILE *f, const dva_model *m, dva_err *e);
+int dva_pch_sniff(const char *head, size_t n);
+
+const dva_format *dva_io_format_by_name(const char *name);
+const dva_format *dva_io_format_by_ext(const char *path);
+
+/* ---- lines ---- */
+typedef struct dva_lines {
+	FILE *f;
+	const char *path;
+	char *buf;        /* the current line, without its end (\n, \r\n) */
+	size_t cap, len;
+	long line;        /* 1-based number of the current line */
+	long size;        /* bytes in the file (for progress), -1 unknown */
+	const dva_load_opts *o;
+	unsigned tick;
+} dva_lines;
+
+int dva_lines_open(dva_lines *L, const char *path, const dva_load_opts *o, dva_err *e);
+/* 1: a line in L->buf, 0: end of file, -1: error (e filled: NUL byte, read
+ * error, cancelled). */
+int dva_lines_next(dva_lines *L, dva_err *e);
+void dva_lines_close(dva_lines *L);
+/* "PATH:LINE:COL: " + message; col 0 leaves the column out. Returns -1. */
+int dva_lerr(dva_err *e, const dva_lines *L, size_t col, const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
+void dva_io_warn(const dva_load_opts *o, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* ---- numbers ---- */
+/* Parses s[0..n) as one number, spaces around it allowed. Accepts Fortran
+ * forms: D/d exponents and the exponent without letter of 3-digit exponents
+ * ("1.5-100"). Rejects empty fields, NaN, infinities, overflow and trailing
+ * text. Returns 0 or -1. */
+int dva_parse_field(const char *s, size_t n, double *v);
+int dva_parse_long(const char *s, size_t n, long *v);
+
+/* Splits a line into whitespace-separated words (or at commas when comma is
+ * set, trimming spaces); records each word's start column (0-based). Returns
+ * the number of words (at most max). The line is modified in place. */
+size_t dva_split(char *line, int comma, char **w, size_t *col, size_t max);
+
+/* ---- model builder ---- */
+typedef struct dva_mb {
+	const dva_load_opts *o;
+	const char *path;
+	/* nodes */
+	dva_node *nodes;
+	size_t nn, capn;
+	long *hkey;        /* open-addressing map label -> index + 1 */
+	size_t *hval, hcap;
+	/* modes (only the kept ones) */
+	size_t nm, capm;
+	double *freq, *mass, *zeta;
+	double **shape;     /* shape[j][i], NaN where not given; length lenshape[j] */
+	size_t *lenshape;
+	long seen;          /* modes met in the file (kept or not) */
+	int cur;            /* index of the current mode, -1: skipped */
+	int any_mass_missing;
+	/* residual */
+	size_t nr;
+	long *rlab;
+	double *resid;
+} dva_mb;
+
+void dva_mb_init(dva_mb *b, const char *path, const dva_load_opts *o);
+void dva_mb_free(dva_mb *b);
+/* Adds a node; coordinates in the file's unit (times o->length_unit). A
+ * duplicate label is an error. */
+int dva_mb_node(dva_mb *b, long label, double x, double y, double z, dva_err *e);
+long dva_mb_find(const dva_mb *b, long label);
+/* Starts the next mode of the file; mass <= 0 or NaN: missing. Returns 1 if
+ * the mode is kept, 0 if the mode range skips it, -1 on error. */
+int dva_mb_mode(dva_mb *b, double f_hz, double mass, double zeta, dva_err *e);
+/* Value of the current mode at a node. Unknown label: -2 (the caller
+ * reports it with its line), or the node is added at the origin when add is
+ * set. A second value for the same node: -3. */
+int dva_mb_value(dva_mb *b, long label, double v, int add, dva_err *e);
+/* Sets the value of kept mode j at node index i. */
+int dva_mb_set(dva_mb *b, size_t j, size_t i, double v, dva_err *e);
+/* Builds the model: applies the node subset, checks every shape is complete,
+ * sets masses (missing: 1 and mass_assumed) and runs dva_model_finish. */
+dva_model *dva_mb_finish(dva_mb *b, char dof, dva_err *e);
+
+int dva_isdigit(int c);
+
+#endif
