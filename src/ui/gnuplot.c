@@ -1,0 +1,571 @@
+/* gnuplot through pipes: spawning `gnuplot -` (interactive mode, so an error
+ * does not end the process), a command/answer exchange synchronised by
+ * marker lines on stdout and stderr, quoting, and the plot itself. */
+#define _GNU_SOURCE
+#include "gnuplot.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#define GP_TIMEOUT_MS 20000
+
+struct dva_gp {
+	pid_t pid;
+	int in, out, err;     /* our ends: gnuplot's stdin, stdout, stderr */
+	unsigned seq;
+	int window;           /* -1 unknown, 0 none, 1 a window terminal exists */
+	char wterm[16];
+};
+
+typedef struct buf {
+	char *p;
+	size_t n, cap;
+} buf;
+
+static int buf_add(buf *b, const char *s, size_t k)
+{
+	if (b->n + k + 1 > b->cap) {
+		size_t cap = b->cap ? b->cap : 4096;
+		while (cap < b->n + k + 1)
+			cap *= 2;
+		char *p = realloc(b->p, cap);
+		if (!p)
+			return -1;
+		b->p = p;
+		b->cap = cap;
+	}
+	memcpy(b->p + b->n, s, k);
+	b->n += k;
+	b->p[b->n] = 0;
+	return 0;
+}
+
+static int buf_printf(buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static int buf_printf(buf *b, const char *fmt, ...)
+{
+	char tmp[512];
+	va_list ap;
+	va_start(ap, fmt);
+	int k = vsnprintf(tmp, sizeof tmp, fmt, ap);
+	va_end(ap);
+	if (k < 0)
+		return -1;
+	if ((size_t)k < sizeof tmp)
+		return buf_add(b, tmp, (size_t)k);
+	char *big = malloc((size_t)k + 1);
+	if (!big)
+		return -1;
+	va_start(ap, fmt);
+	vsnprintf(big, (size_t)k + 1, fmt, ap);
+	va_end(ap);
+	int r = buf_add(b, big, (size_t)k);
+	free(big);
+	return r;
+}
+
+const char *dva_gp_find(char *out, size_t len)
+{
+	const char *path = getenv("PATH");
+	if (!path || !*path)
+		path = "/usr/bin:/bin";
+	while (*path) {
+		const char *colon = strchr(path, ':');
+		size_t k = colon ? (size_t)(colon - path) : strlen(path);
+		if (k > 0 && k + 9 < len) {
+			snprintf(out, len, "%.*s/gnuplot", (int)k, path);
+			struct stat st;
+			if (stat(out, &st) == 0 && S_ISREG(st.st_mode) && access(out, X_OK) == 0)
+				return out;
+		}
+		path += k;
+		if (*path == ':')
+			path++;
+	}
+	return NULL;
+}
+
+/* gnuplot 5.4 mis-reads runs of doubled quotes (a string that starts with a
+ * quote, or two quotes in a row), so a quote is sent as the one-character
+ * string "'" joined by the string operator: it's -> 'it'."'".'s'. Every other
+ * character stays inside single quotes, where gnuplot expands neither
+ * backquotes nor backslashes. */
+int dva_gp_quote(const char *s, const char *what, char *out, size_t len, dva_err *e)
+{
+	size_t n = 0;
+	int open = 0;
+	for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+		if (*p < 0x20 || *p == 0x7f)
+			return dva_err_set(e, "%s holds a control character (code %u): refused for gnuplot", what, *p);
+		if (n + 8 >= len)
+			return dva_err_set(e, "%s is too long for gnuplot", what);
+		if (*p == '\'') {
+			if (open)
+				out[n++] = '\'';
+			if (n)
+				out[n++] = '.';
+			memcpy(out + n, "\"'\"", 3);
+			n += 3;
+			open = 0;
+			continue;
+		}
+		if (!open) {
+			if (n)
+				out[n++] = '.';
+			out[n++] = '\'';
+			open = 1;
+		}
+		out[n++] = (char)*p;
+	}
+	if (n + 3 >= len)
+		return dva_err_set(e, "%s is too long for gnuplot", what);
+	if (open)
+		out[n++] = '\'';
+	if (n == 0) {
+		out[n++] = '\'';
+		out[n++] = '\'';
+	}
+	out[n] = 0;
+	return 0;
+}
+
+const char *dva_gp_file_term(const char *file)
+{
+	const char *dot = file ? strrchr(file, '.') : NULL;
+	if (!dot)
+		return NULL;
+	if (!strcasecmp(dot, ".png"))
+		return "pngcairo";
+	if (!strcasecmp(dot, ".svg"))
+		return "svg";
+	if (!strcasecmp(dot, ".pdf"))
+		return "pdfcairo";
+	return NULL;
+}
+
+dva_gp *dva_gp_start(dva_err *e)
+{
+	char exe[4096];
+	if (!dva_gp_find(exe, sizeof exe))
+		return dva_err_set(e, "gnuplot not found on PATH (install the Debian package gnuplot-nox)"), NULL;
+	int pin[2], pout[2], perr[2];
+	if (pipe2(pin, O_CLOEXEC) < 0)
+		return dva_err_set(e, "gnuplot: pipe: %s", strerror(errno)), NULL;
+	if (pipe2(pout, O_CLOEXEC) < 0) {
+		close(pin[0]);
+		close(pin[1]);
+		return dva_err_set(e, "gnuplot: pipe: %s", strerror(errno)), NULL;
+	}
+	if (pipe2(perr, O_CLOEXEC) < 0) {
+		close(pin[0]);
+		close(pin[1]);
+		close(pout[0]);
+		close(pout[1]);
+		return dva_err_set(e, "gnuplot: pipe: %s", strerror(errno)), NULL;
+	}
+	/* a dead gnuplot must give a write error, not kill dva */
+	struct sigaction sa;
+	if (sigaction(SIGPIPE, NULL, &sa) == 0 && sa.sa_handler == SIG_DFL)
+		signal(SIGPIPE, SIG_IGN);
+	pid_t pid = fork();
+	if (pid < 0) {
+		int k[6] = { pin[0], pin[1], pout[0], pout[1], perr[0], perr[1] };
+		for (int i = 0; i < 6; i++)
+			close(k[i]);
+		return dva_err_set(e, "gnuplot: fork: %s", strerror(errno)), NULL;
+	}
+	if (pid == 0) {
+		/* its own process group: Ctrl-C at dva's prompt is not for gnuplot */
+		setpgid(0, 0);
+		dup2(pin[0], 0);
+		dup2(pout[1], 1);
+		dup2(perr[1], 2);
+		signal(SIGPIPE, SIG_DFL);
+		char *argv[] = { exe, "-", NULL };
+		execv(exe, argv);
+		_exit(127);
+	}
+	close(pin[0]);
+	close(pout[1]);
+	close(perr[1]);
+	dva_gp *g = calloc(1, sizeof *g);
+	if (!g) {
+		close(pin[1]);
+		close(pout[0]);
+		close(perr[0]);
+		kill(pid, SIGTERM);
+		waitpid(pid, NULL, 0);
+		return dva_err_set(e, "out of memory"), NULL;
+	}
+	g->pid = pid;
+	g->in = pin[1];
+	g->out = pout[0];
+	g->err = perr[0];
+	g->window = -1;
+	return g;
+}
+
+void dva_gp_stop(dva_gp *g)
+{
+	if (!g)
+		return;
+	if (g->in >= 0) {
+		if (write(g->in, "quit\n", 5) < 0) {
+			/* already gone */
+		}
+		close(g->in);
+	}
+	/* give it a moment to leave on its own, then make sure */
+	for (int i = 0; i < 50; i++) {
+		if (waitpid(g->pid, NULL, WNOHANG) == g->pid) {
+			g->pid = 0;
+			break;
+		}
+		struct timespec ts = { 0, 10 * 1000 * 1000 };
+		nanosleep(&ts, NULL);
+	}
+	if (g->pid) {
+		kill(g->pid, SIGKILL);
+		waitpid(g->pid, NULL, 0);
+	}
+	close(g->out);
+	close(g->err);
+	free(g);
+}
+
+int dva_gp_ok(const dva_gp *g)
+{
+	return g && g->in >= 0;
+}
+
+static long now_ms(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec * 1000L + ts.tv_nsec / 1000000L;
+}
+
+/* Finds "\nMARK\n" (or MARK at the start) in b; cuts b there. */
+static int cut_mark(buf *b, const char *mark)
+{
+	if (!b->p)
+		return 0;
+	size_t k = strlen(mark);
+	for (char *p = b->p; (p = strstr(p, mark)) != NULL; p++) {
+		int start = p == b->p || p[-1] == '\n';
+		int end = p[k] == '\n' || (p[k] == '\r' && p[k + 1] == '\n');
+		if (start && end) {
+			*p = 0;
+			b->n = (size_t)(p - b->p);
+			return 1;
+		}
+	}
+	return 0;
+}
+
+/* Sends cmds, then marker lines on both streams, and collects what came out
+ * on stdout and stderr before the markers. */
+static int exchange(dva_gp *g, const char *cmds, buf *out, buf *err, dva_err *e)
+{
+	char mark[64], tail[256];
+	snprintf(mark, sizeof mark, "DVA-SYNC-%u-%ld", ++g->seq, (long)getpid());
+	snprintf(tail, sizeof tail, "\nset print '-'\nprint '%s'\nset print\nprinterr '%s'\n", mark, mark);
+	buf w = { 0 };
+	if (buf_add(&w, cmds, strlen(cmds)) < 0 || buf_add(&w, tail, strlen(tail)) < 0) {
+		free(w.p);
+		return dva_err_set(e, "out of memory");
+	}
+	size_t sent = 0;
+	int got_out = 0, got_err = 0, rc = 0;
+	long deadline = now_ms() + GP_TIMEOUT_MS;
+	while (!(got_out && got_err)) {
+		struct pollfd pf[3] = { { g->out, POLLIN, 0 }, { g->err, POLLIN, 0 }, { g->in, POLLOUT, 0 } };
+		nfds_t np = sent < w.n ? 3 : 2;
+		long left = deadline - now_ms();
+		if (left <= 0) {
+			rc = dva_err_set(e, "gnuplot did not answer within %d s", GP_TIMEOUT_MS / 1000);
+			break;
+		}
+		int r = poll(pf, np, (int)left);
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r < 0) {
+			rc = dva_err_set(e, "gnuplot: poll: %s", strerror(errno));
+			break;
+		}
+		if (np == 3 && (pf[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
+			ssize_t k = write(g->in, w.p + sent, w.n - sent);
+			if (k < 0 && errno != EINTR && errno != EAGAIN) {
+				rc = dva_err_set(e, "gnuplot has exited (write: %s)", strerror(errno));
+				break;
+			}
+			if (k > 0)
+				sent += (size_t)k;
+		}
+		for (int i = 0; i < 2; i++) {
+			if (!(pf[i].revents & (POLLIN | POLLHUP | POLLERR)))
+				continue;
+			char tmp[8192];
+			ssize_t k = read(pf[i].fd, tmp, sizeof tmp);
+			if (k < 0 && errno == EINTR)
+				continue;
+			if (k <= 0) {
+				rc = dva_err_set(e, "gnuplot has exited%s%s", err->n ? ": " : "", err->n ? err->p : "");
+				goto done;
+			}
+			buf *b = i == 0 ? out : err;
+			if (buf_add(b, tmp, (size_t)k) < 0) {
+				rc = dva_err_set(e, "out of memory");
+				goto done;
+			}
+			if (i == 0 && !got_out)
+				got_out = cut_mark(b, mark);
+			if (i == 1 && !got_err)
+				got_err = cut_mark(b, mark);
+		}
+	}
+done:
+	free(w.p);
+	if (rc < 0) {
+		/* the stream is out of step now: a fresh process next time */
+		close(g->in);
+		g->in = -1;
+	}
+	return rc;
+}
+
+/* gnuplot's messages without the blank lines and the echo of the command. */
+static void tidy_errors(const char *s, char *msg, size_t len)
+{
+	size_t n = 0;
+	msg[0] = 0;
+	while (*s && n + 2 < len) {
+		const char *nl = strchr(s, '\n');
+		size_t k = nl ? (size_t)(nl - s) : strlen(s);
+		const char *p = s;
+		while (p < s + k && (*p == ' ' || *p == '\t'))
+			p++;
+		/* gnuplot echoes the offending command and a caret line: keep only
+		 * the message lines */
+		int caret = p < s + k && *p == '^';
+		if (p < s + k && !caret) {
+			int w = snprintf(msg + n, len - n, "%s%.*s", n ? "; " : "", (int)(s + k - p), p);
+			if (w > 0)
+				n += (size_t)w < len - n ? (size_t)w : len - n - 1;
+		}
+		s += k;
+		if (*s == '\n')
+			s++;
+	}
+}
+
+static int only_warnings(const char *s)
+{
+	for (const char *line = s; line && *line;) {
+		const char *nl = strchr(line, '\n');
+		size_t k = nl ? (size_t)(nl - line) : strlen(line);
+		const char *p = line;
+		while (p < line + k && (*p == ' ' || *p == '\t'))
+			p++;
+		if (p < line + k && strncasecmp(p, "warning", 7) != 0 && !strstr(p, "arning:"))
+			return 0;
+		line = nl ? nl + 1 : NULL;
+	}
+	return 1;
+}
+
+static int run(dva_gp *g, const char *cmds, buf *out, dva_err *e)
+{
+	if (g->in < 0)
+		return dva_err_set(e, "gnuplot has exited; it is started again with the next plot");
+	buf err = { 0 };
+	int rc = exchange(g, cmds, out, &err, e);
+	if (rc == 0 && err.n && !only_warnings(err.p)) {
+		char msg[DVA_ERRLEN - 16];
+		tidy_errors(err.p, msg, sizeof msg);
+		rc = dva_err_set(e, "gnuplot: %s", msg);
+	}
+	free(err.p);
+	return rc;
+}
+
+static int have_window(dva_gp *g)
+{
+	if (g->window >= 0)
+		return g->window;
+	g->window = 0;
+	const char *disp = getenv("DISPLAY"), *wl = getenv("WAYLAND_DISPLAY");
+	if ((!disp || !*disp) && (!wl || !*wl))
+		return 0;
+	buf out = { 0 };
+	dva_err e;
+	if (run(g, "set print '-'\nprint GPVAL_TERMINALS\nset print\n", &out, &e) == 0 && out.p) {
+		static const char *const cand[] = { "qt", "wxt", "x11" };
+		for (int i = 0; i < 3 && !g->window; i++) {
+			char pad[8];
+			snprintf(pad, sizeof pad, " %s ", cand[i]);
+			char *padded = NULL;
+			if (asprintf(&padded, " %s ", out.p) > 0 && strstr(padded, pad)) {
+				snprintf(g->wterm, sizeof g->wterm, "%s", cand[i]);
+				g->window = 1;
+			}
+			free(padded);
+		}
+	}
+	free(out.p);
+	return g->window;
+}
+
+static int quote_into(buf *b, const char *fmt_before, const char *s, const char *what, dva_err *e)
+{
+	char q[1024];
+	if (dva_gp_quote(s ? s : "", what, q, sizeof q, e) < 0)
+		return -1;
+	return buf_printf(b, "%s%s\n", fmt_before, q);
+}
+
+static int script(const dva_gp_plot *p, const char *term, const char *output, buf *b, dva_err *e)
+{
+	buf_printf(b, "reset\nunset object\nunset output\n%s\n", term);
+	if (output && quote_into(b, "set output ", output, "file name", e) < 0)
+		return -1;
+	buf_printf(b, "set termoption noenhanced\nset grid\nset key top right\n");
+	if (p->title && *p->title && quote_into(b, "set title ", p->title, "title", e) < 0)
+		return -1;
+	if (quote_into(b, "set xlabel ", p->xlabel ? p->xlabel : "", "x label", e) < 0 ||
+	    quote_into(b, "set ylabel ", p->ylabel ? p->ylabel : "", "y label", e) < 0)
+		return -1;
+	buf_printf(b, "%s\n%s\n", p->logx ? "set logscale x" : "unset logscale x",
+	           p->logy ? "set logscale y" : "unset logscale y");
+	if (p->band_hi > p->band_lo)
+		buf_printf(b, "set object 1 rectangle from %.12g, graph 0 to %.12g, graph 1 behind "
+		              "fillcolor rgb '#e6ecff' fillstyle solid 1.0 noborder\n",
+		           p->band_lo, p->band_hi);
+	size_t drawn = 0;
+	for (size_t k = 0; k < p->ns; k++) {
+		buf_printf(b, "$dva%zu << EOD\n", k);
+		for (size_t i = 0; i < p->s[k].n; i++) {
+			double x = p->s[k].x[i], y = p->s[k].y[i];
+			if (!isfinite(x) || !isfinite(y) || (p->logy && y <= 0) || (p->logx && x <= 0))
+				buf_add(b, "\n", 1); /* a gap */
+			else
+				buf_printf(b, "%.10g %.10g\n", x, y);
+		}
+		buf_printf(b, "EOD\n");
+		drawn++;
+	}
+	if (!drawn)
+		return dva_err_set(e, "nothing to plot");
+	buf_printf(b, "plot ");
+	for (size_t k = 0; k < p->ns; k++) {
+		char q[256];
+		if (dva_gp_quote(p->s[k].label ? p->s[k].label : "", "curve label", q, sizeof q, e) < 0)
+			return -1;
+		buf_printf(b, "%s$dva%zu using 1:2 with lines linewidth %d title %s noenhanced", k ? ", " : "", k,
+		           k == 0 ? 1 : 2, q);
+	}
+	buf_printf(b, "\n");
+	if (output)
+		buf_printf(b, "unset output\n");
+	return 0;
+}
+
+static int check_strings(const dva_gp_plot *p, dva_err *e)
+{
+	char q[1024];
+	if ((p->title && dva_gp_quote(p->title, "title", q, sizeof q, e) < 0) ||
+	    (p->xlabel && dva_gp_quote(p->xlabel, "x label", q, sizeof q, e) < 0) ||
+	    (p->ylabel && dva_gp_quote(p->ylabel, "y label", q, sizeof q, e) < 0))
+		return -1;
+	for (size_t k = 0; k < p->ns; k++)
+		if (p->s[k].label && dva_gp_quote(p->s[k].label, "curve label", q, 256, e) < 0)
+			return -1;
+	if (p->target == DVA_GP_FILE) {
+		if (!p->file || !*p->file)
+			return dva_err_set(e, "no file name");
+		if (dva_gp_quote(p->file, "file name", q, sizeof q, e) < 0)
+			return -1;
+		if (!dva_gp_file_term(p->file))
+			return dva_err_set(e, "%s: the file name must end in .png, .svg or .pdf", p->file);
+	}
+	return 0;
+}
+
+int dva_gp_draw(dva_gp *g, const dva_gp_plot *p, char **text, int *window, dva_err *e)
+{
+	if (text)
+		*text = NULL;
+	if (window)
+		*window = 0;
+	/* refuse bad strings before anything reaches gnuplot */
+	if (check_strings(p, e) < 0)
+		return -1;
+	buf b = { 0 }, out = { 0 };
+	char term[128], *tmp = NULL;
+	int rc = -1, win = 0;
+	if (p->target == DVA_GP_FILE) {
+		const char *t = dva_gp_file_term(p->file);
+		snprintf(term, sizeof term, "set terminal %s noenhanced size %s", t,
+		         strcmp(t, "pdfcairo") == 0 ? "6in,4in" : "900,560");
+		/* write next to the target, then rename: the file appears whole or not at all */
+		const char *slash = strrchr(p->file, '/');
+		if (asprintf(&tmp, "%.*s.dva-plot-XXXXXX", slash ? (int)(slash - p->file + 1) : 0, p->file) < 0) {
+			tmp = NULL;
+			return dva_err_set(e, "out of memory");
+		}
+		int fd = mkstemp(tmp);
+		if (fd < 0) {
+			dva_err_set(e, "%s: cannot create a file there: %s", p->file, strerror(errno));
+			free(tmp);
+			return -1;
+		}
+		close(fd);
+	} else if (p->target == DVA_GP_AUTO && have_window(g)) {
+		snprintf(term, sizeof term, "set terminal %s 0 noenhanced", g->wterm);
+		win = 1;
+	} else {
+		snprintf(term, sizeof term, "set terminal dumb noenhanced size %d,%d", p->dumb_w > 0 ? p->dumb_w : 79,
+		         p->dumb_h > 0 ? p->dumb_h : 24);
+	}
+	if (script(p, term, tmp, &b, e) < 0)
+		goto out;
+	if (run(g, b.p, &out, e) < 0)
+		goto out;
+	if (tmp) {
+		struct stat st;
+		if (stat(tmp, &st) != 0 || st.st_size == 0) {
+			dva_err_set(e, "gnuplot wrote nothing to %s", p->file);
+			goto out;
+		}
+		if (rename(tmp, p->file) < 0) {
+			dva_err_set(e, "%s: %s", p->file, strerror(errno));
+			goto out;
+		}
+		free(tmp);
+		tmp = NULL;
+	} else if (!win && text) {
+		*text = out.p ? out.p : strdup("");
+		out.p = NULL;
+	}
+	if (window)
+		*window = win;
+	rc = 0;
+out:
+	if (tmp) {
+		unlink(tmp);
+		free(tmp);
+	}
+	free(b.p);
+	free(out.p);
+	return rc;
+}

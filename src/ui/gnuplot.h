@@ -1,0 +1,55 @@
+/* gnuplot through pipes: one long-lived `gnuplot -` child (found on PATH at
+ * run time, started without a shell), data sent as inline datablocks, errors
+ * read back from its stderr. Every user string reaches gnuplot single-quoted
+ * (a quote itself as "'" joined by '.') with enhanced text off; strings holding control
+ * characters are refused before anything is sent. */
+#ifndef DVA_UI_GNUPLOT_H
+#define DVA_UI_GNUPLOT_H
+
+#include <stddef.h>
+
+#include "../core/err.h"
+#include "canvas.h"
+
+typedef struct dva_gp dva_gp;
+
+/* Starts gnuplot. NULL and a message when it is not on PATH or fails. */
+dva_gp *dva_gp_start(dva_err *e);
+void dva_gp_stop(dva_gp *g);
+/* 0 once the pipe is broken or out of step: stop it and start a new one. */
+int dva_gp_ok(const dva_gp *g);
+/* The gnuplot executable found on PATH, or NULL. Writes into buf. */
+const char *dva_gp_find(char *buf, size_t len);
+
+/* Quotes s as a gnuplot string expression into out: text in single quotes,
+ * each quote as "'" joined with '.' (it's -> 'it'."'".'s'). Refuses (-1, message naming what) any control character: newline, CR,
+ * tab, ESC, DEL. */
+int dva_gp_quote(const char *s, const char *what, char *out, size_t len, dva_err *e);
+
+typedef enum dva_gp_target {
+	DVA_GP_AUTO,   /* a window where there is a display, else dumb text */
+	DVA_GP_DUMB,   /* the dumb terminal: text returned */
+	DVA_GP_FILE,   /* a file: .png (pngcairo), .svg (svg), .pdf (pdfcairo) */
+} dva_gp_target;
+
+typedef struct dva_gp_plot {
+	const char *title, *xlabel, *ylabel;
+	int logx, logy;
+	double band_lo, band_hi;     /* both 0: no band */
+	const dva_series *s;
+	size_t ns;
+	dva_gp_target target;
+	const char *file;            /* DVA_GP_FILE */
+	int dumb_w, dumb_h;          /* dumb size in characters (0: 79 x 24) */
+} dva_gp_plot;
+
+/* Plots. For the dumb terminal (or AUTO without a display) *text receives
+ * the picture (malloc'd); a file is written to a temporary name and renamed
+ * into place only when gnuplot reported no error. *window is set to 1 when a
+ * live window was used. Returns 0, or -1 with gnuplot's own error text. */
+int dva_gp_draw(dva_gp *g, const dva_gp_plot *p, char **text, int *window, dva_err *e);
+
+/* The terminal the file extension asks for, or NULL. */
+const char *dva_gp_file_term(const char *file);
+
+#endif
