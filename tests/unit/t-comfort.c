@@ -1,0 +1,150 @@
+/* Comfort indices on signals with known answers: sines (each 5 s rms block is
+ * constant), the percentile rule, Sperling's table form, ISO 2631 VDV and
+ * crest factor, rate independence and bad signals. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/comfort.h"
+#include "tap.h"
+
+static double *sine(size_t n, double fs, double amp, double f)
+{
+	double *x = malloc(n * sizeof *x);
+	for (size_t i = 0; i < n; i++)
+		x[i] = amp * sin(2 * M_PI * f * (double)i / fs);
+	return x;
+}
+
+int main(void)
+{
+	dva_err e;
+	/* percentile rule: type 7 */
+	double v[] = {5, 1, 4, 2, 3};
+	is_close(dva_percentile(v, 5, 50), 3, 0, 1e-15, "median of 1..5");
+	is_close(dva_percentile(v, 5, 95), 4.8, 0, 1e-12, "P95 of 1..5 (rank 1 + 0.95*4)");
+	is_close(dva_percentile(v, 1, 95), 5, 0, 0, "P95 of one value");
+
+	/* N_MV oracle: lateral 0.3 m/s^2 peak at 1 Hz, vertical 0.5 at 4 Hz, EN Wb */
+	for (int r = 0; r < 2; r++) {
+		double fs = r ? 500 : 1024; /* another rate must give the same index */
+		size_t n = (size_t)(300 * fs);
+		double *y = sine(n, fs, 0.3, 1), *z = sine(n, fs, 0.5, 4);
+		dva_comfort_chan c = {.yp = y, .zp = z, .n = n, .fs = fs, .wz = DVA_W_WB};
+		dva_index ix;
+		ok(dva_comfort_nmv(&c, &ix, &e) == 0, "N_MV at %g Hz", fs);
+		is_close(ix.value, 2.1668, 0, 0.0001, r ? "N_MV sines at 500 Hz" : "N_MV sines at 1024 Hz (oracle 2.1668)");
+		ok(ix.nz == 1 && ix.zblocks[0] == 60, "one 5 min zone of 60 blocks");
+		is_close(ix.value_z, 6 * 0.5 / sqrt(2) * dva_weighting_gain(DVA_W_WB, 4), 0, 0.0001,
+		         "vertical-only 6 a_ZP95 of the 4 Hz sine");
+		dva_index_free(&ix);
+		free(y);
+		free(z);
+	}
+	/* zones: 11 min -> two full zones and a partial one */
+	{
+		double fs = 256;
+		size_t n = (size_t)(660 * fs);
+		double *z = sine(n, fs, 1, 4);
+		/* the second zone 2x louder */
+		for (size_t i = (size_t)(300 * fs); i < (size_t)(600 * fs); i++)
+			z[i] *= 2;
+		dva_comfort_chan c = {.zp = z, .n = n, .fs = fs};
+		dva_index ix;
+		dva_comfort_nmv(&c, &ix, &e);
+		ok(ix.nz == 3 && ix.zblocks[2] == 12, "660 s: zones of 60, 60, 12 blocks");
+		double one = 6 / sqrt(2) * dva_weighting_gain(DVA_W_WB, 4);
+		is_close(ix.zone[1] / ix.zone[0], 2, 0.001, 0, "zone 2 is twice zone 1");
+		is_close(ix.value, 1.5 * one, 0.002, 0, "headline: mean of the complete zones");
+		dva_index_free(&ix);
+		free(z);
+	}
+	/* N_VD, N_VA on sines: each percentile is the sine's weighted rms */
+	{
+		double fs = 512;
+		size_t n = (size_t)(300 * fs);
+		double *x = sine(n, fs, 0.2, 2), *y = sine(n, fs, 0.3, 1), *z = sine(n, fs, 0.5, 4);
+		double ax = 0.2 / sqrt(2) * dva_weighting_gain(DVA_W_WD, 2), ay = 0.3 / sqrt(2) * dva_weighting_gain(DVA_W_WD, 1);
+		double az = 0.5 / sqrt(2) * dva_weighting_gain(DVA_W_WB, 4), axc = 0.2 / sqrt(2) * dva_weighting_gain(DVA_W_WC, 2);
+		dva_comfort_chan c = {.xp = x, .yp = y, .zp = z, .ya = y, .za = z, .xd = x, .n = n, .fs = fs};
+		dva_index ix;
+		ok(dva_comfort_nvd(&c, &ix, &e) == 0, "N_VD");
+		is_close(ix.value, 3 * sqrt(16 * ax * ax + 4 * ay * ay + az * az) + 5 * ay, 0.0005, 0, "N_VD of sines");
+		dva_index_free(&ix);
+		ok(dva_comfort_nva(&c, &ix, &e) == 0, "N_VA");
+		is_close(ix.value, 4 * az + 2 * hypot(ay, az) + 4 * axc, 0.0005, 0, "N_VA of sines");
+		dva_index_free(&ix);
+		c.xd = NULL;
+		ok(dva_comfort_nva(&c, &ix, &e) == -1, "N_VA without backrest: %s", e.msg);
+		free(x);
+		free(y);
+		free(z);
+	}
+	/* Sperling sines (table form): exact in the spectral form for whole periods */
+	{
+		static const double amp[] = {1, 0.5, 0.2}, f[] = {2, 1, 8}, want[] = {3.4166, 2.5893, 2.1473};
+		for (int i = 0; i < 3; i++) {
+			double fs = 1024;
+			size_t n = (size_t)(60 * fs);
+			double *z = sine(n, fs, amp[i], f[i]), wz;
+			char what[80];
+			dva_sperling_spectral(z, n, fs, 0, &wz, &e);
+			snprintf(what, sizeof what, "Sperling spectral, %g m/s^2 at %g Hz", amp[i], f[i]);
+			is_close(wz, want[i], 0, 0.0001, what);
+			dva_sperling_filter(z, n, fs, 0, &wz, &e);
+			snprintf(what, sizeof what, "Sperling filter form, %g m/s^2 at %g Hz (within 1.5%%)", amp[i], f[i]);
+			is_close(wz, want[i], 0.015, 0, what);
+			free(z);
+		}
+		/* lateral: F = 0.8 f^2 at 2 Hz, Wz = 0.896 (b^3 0.8 f^2 / f)^0.1 */
+		double fs = 256;
+		size_t n = (size_t)(20 * fs);
+		double *y = sine(n, fs, 0.4, 2), wz;
+		dva_sperling_spectral(y, n, fs, 1, &wz, &e);
+		is_close(wz, 0.896 * pow(40.0 * 40 * 40 * 0.8 * 2, 0.1), 0, 1e-9, "Sperling lateral table form");
+		free(y);
+	}
+	/* ISO 2631-1: a sine's VDV = A (3T/8)^(1/4), crest factor sqrt(2) */
+	{
+		double fs = 1000, T = 20;
+		size_t n = (size_t)(T * fs);
+		double *a = sine(n, fs, 0.7, 5);
+		dva_iso2631 r;
+		dva_iso2631_eval(a, n, fs, &r);
+		is_close(r.rms, 0.7 / sqrt(2), 1e-6, 0, "ISO 2631 rms of a sine");
+		is_close(r.vdv, 0.7 * pow(3 * T / 8, 0.25), 1e-6, 0, "VDV of a sine");
+		is_close(r.crest, sqrt(2), 1e-4, 0, "crest factor of a sine");
+		free(a);
+	}
+	/* Cc(t): a steady sine gives a flat curve at its weighted rms */
+	{
+		double fs = 512;
+		size_t n = (size_t)(60 * fs), nt;
+		double *z = sine(n, fs, 0.5, 4), *t, *cc;
+		ok(dva_comfort_cc(z, n, fs, DVA_W_WB, 1, &t, &cc, &nt, &e) == 0 && nt == 56, "Cc(t) every 1 s from 5 s: %zu", nt);
+		is_close(cc[nt - 1], 0.5 / sqrt(2) * dva_weighting_gain(DVA_W_WB, 4), 1e-4, 0, "Cc at the end");
+		is_close(t[0], 5, 0, 1e-12, "Cc starts at 5 s");
+		free(t);
+		free(cc);
+		free(z);
+	}
+	/* bad signals */
+	{
+		double *z = sine(1000, 256, 1, 4);
+		dva_comfort_chan c = {.zp = z, .n = 1000, .fs = 256};
+		dva_index ix;
+		ok(dva_comfort_nmv(&c, &ix, &e) == -1 && strstr(e.msg, "too short"), "3.9 s is too short: %s", e.msg);
+		c.fs = 0;
+		ok(dva_comfort_nmv(&c, &ix, &e) == -1 && strstr(e.msg, "rate"), "no rate: %s", e.msg);
+		free(z);
+		z = sine(5000, 256, 1, 4);
+		z[777] = NAN;
+		c = (dva_comfort_chan){.zp = z, .n = 5000, .fs = 256};
+		ok(dva_comfort_nmv(&c, &ix, &e) == -1 && strstr(e.msg, "778"), "NaN: %s", e.msg);
+		c.zp = NULL;
+		ok(dva_comfort_nmv(&c, &ix, &e) == -1, "no vertical axis: %s", e.msg);
+		free(z);
+	}
+	ok(!strcmp(dva_scale_nmv(2.1668), "medium") && !strcmp(dva_scale_nmv(0.5), "very comfortable"), "N_MV scale");
+	return done_testing();
+}
