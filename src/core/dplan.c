@@ -1,0 +1,379 @@
+/* The design plan: receptances among candidate nodes, output and inputs,
+ * precomputed once (BLAS dgemm over all frequencies) and reused by every
+ * evaluation of a design. See dplan.h. */
+#include <cblas.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dplan.h"
+
+struct dva_dplan {
+	size_t nf, nc, ns, J, nS, nin;
+	int motion;
+	dva_resp_kind kind;
+	double *f, *w;
+	size_t *cand;
+	double *phic;          /* nc * J */
+	double complex *d;     /* ns * nf * J: 1 / (M_j (w_j^2 - w^2 + 2 i zeta_j w_j w)) */
+	double complex *hss;   /* ns * nf * nS * nS */
+	double complex *hcs;   /* ns * nc * nf * nS */
+	double complex *hdiag; /* ns * nc * nf */
+	double complex *hcc;   /* ns * nc * nf * nc, or NULL: pairs summed when needed */
+	double *rcc;           /* nc * nc residual flexibility among candidates, or NULL */
+};
+
+/* The points of the excitation: 0 the output, then either the summed force
+ * pattern of the inputs (force) or each input node (motion). */
+typedef struct point {
+	size_t n;
+	const size_t *node;
+	double wt;
+} point;
+
+static double resid_of(const dva_model *m, const long *rpos, const point *a, const point *b)
+{
+	double r = 0;
+	for (size_t i = 0; i < a->n; i++) {
+		long pa = rpos[a->node[i]];
+		if (pa < 0)
+			continue;
+		for (size_t k = 0; k < b->n; k++) {
+			long pb = rpos[b->node[k]];
+			if (pb >= 0)
+				r += a->wt * b->wt * m->resid[(size_t)pa * m->nr + (size_t)pb];
+		}
+	}
+	return r;
+}
+
+void dva_dplan_free(dva_dplan *p)
+{
+	if (!p)
+		return;
+	free(p->f), free(p->w), free(p->cand), free(p->phic), free(p->d), free(p->hss);
+	free(p->hcs), free(p->hdiag), free(p->hcc), free(p->rcc);
+	free(p);
+}
+
+size_t dva_dplan_nf(const dva_dplan *p) { return p->nf; }
+size_t dva_dplan_ns(const dva_dplan *p) { return p->ns; }
+const double *dva_dplan_freqs(const dva_dplan *p) { return p->f; }
+size_t dva_dplan_ncand(const dva_dplan *p) { return p->nc; }
+size_t dva_dplan_node(const dva_dplan *p, size_t c) { return p->cand[c]; }
+
+/* C (nc x ldc-strided) = phic (nc x J) * B (J x cols real), B given as complex J x (cols/2). */
+static void mul_phi(const dva_dplan *p, const double *A, const double complex *B, size_t cols_c,
+                    double complex *C, size_t ldc_c)
+{
+	cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, (int)p->nc, (int)(2 * cols_c), (int)p->J, 1.0, A,
+	            (int)p->J, (const double *)B, (int)(2 * cols_c), 0.0, (double *)C, (int)(2 * ldc_c));
+}
+
+dva_dplan *dva_dplan_new(const dva_dplan_spec *s, dva_err *e)
+{
+	const dva_model *m = s->model;
+	const dva_excitation *x = s->x;
+	if (s->nf == 0 || s->nc == 0)
+		return dva_err_set(e, "design plan: no frequencies or no candidate nodes"), NULL;
+	if (x->nin == 0 || x->nin > DVA_MAX_INPUTS)
+		return dva_err_set(e, "design plan: no input node"), NULL;
+	for (size_t i = 0; i < s->nf; i++)
+		if (!(s->f_hz[i] > 0) || !isfinite(s->f_hz[i]))
+			return dva_err_set(e, "design plan: frequency %g Hz is not positive", s->f_hz[i]), NULL;
+	dva_dplan *p = dva_xcalloc(1, sizeof *p, e);
+	if (!p)
+		return NULL;
+	p->nf = s->nf, p->nc = s->nc, p->ns = s->scale ? s->ns : 1, p->J = m->nm;
+	p->motion = x->motion, p->kind = x->kind, p->nin = x->nin;
+	p->nS = x->motion ? 1 + x->nin : 2;
+	size_t nf = p->nf, nc = p->nc, ns = p->ns, J = p->J, nS = p->nS;
+	p->f = dva_xcalloc(nf, sizeof *p->f, e);
+	p->w = dva_xcalloc(nf, sizeof *p->w, e);
+	p->cand = dva_xcalloc(nc, sizeof *p->cand, e);
+	p->phic = dva_xcalloc(nc * J, sizeof *p->phic, e);
+	p->d = dva_xcalloc(ns * nf * J, sizeof *p->d, e);
+	p->hss = dva_xcalloc(ns * nf * nS * nS, sizeof *p->hss, e);
+	p->hcs = dva_xcalloc(ns * nc * nf * nS, sizeof *p->hcs, e);
+	p->hdiag = dva_xcalloc(ns * nc * nf, sizeof *p->hdiag, e);
+	double *phis = dva_xcalloc(J * nS, sizeof *phis, e), *phi2 = dva_xcalloc(nc * J, sizeof *phi2, e);
+	long *rpos = dva_xcalloc(m->nn, sizeof *rpos, e);
+	double complex *B = dva_xcalloc(J * nf * nS, sizeof *B, e);
+	int full = s->full_pairs > 0 || (s->full_pairs == 0 && (double)ns * nc * nc * nf <= 4e6);
+	if (full)
+		p->hcc = dva_xcalloc(ns * nc * nf * nc, sizeof *p->hcc, e);
+	if (!p->f || !p->w || !p->cand || !p->phic || !p->d || !p->hss || !p->hcs || !p->hdiag || !phis ||
+	    !phi2 || !rpos || !B || (full && !p->hcc))
+		goto fail;
+
+	for (size_t c = 0; c < nc; c++) {
+		if (s->cand[c] >= m->nn) {
+			dva_err_set(e, "design plan: candidate node index %zu outside the model", s->cand[c]);
+			goto fail;
+		}
+		p->cand[c] = s->cand[c];
+		for (size_t j = 0; j < J; j++) {
+			p->phic[c * J + j] = dva_model_phi(m, s->cand[c], j);
+			phi2[c * J + j] = p->phic[c * J + j] * p->phic[c * J + j];
+		}
+	}
+	point pts[1 + DVA_MAX_INPUTS];
+	pts[0] = (point){1, &x->out, 1.0};
+	if (x->motion)
+		for (size_t i = 0; i < x->nin; i++)
+			pts[1 + i] = (point){1, &x->in[i], 1.0};
+	else
+		pts[1] = (point){x->nin, x->in, 1.0};
+	for (size_t k = 0; k < nS; k++)
+		for (size_t j = 0; j < J; j++) {
+			double v = 0;
+			for (size_t i = 0; i < pts[k].n; i++)
+				v += dva_model_phi(m, pts[k].node[i], j);
+			phis[j * nS + k] = v;
+		}
+
+	for (size_t i = 0; i < nf; i++) {
+		p->f[i] = s->f_hz[i], p->w[i] = 2 * M_PI * s->f_hz[i];
+		/* exactly on an undamped mode the modal sum is infinite and the coupling
+		 * formula gives inf - inf: evaluate a hair (1e-7) above it instead */
+		for (size_t sc = 0; sc < (s->scale ? s->ns : 1); sc++)
+			for (size_t j = 0; j < J; j++)
+				if (m->zeta[j] == 0 &&
+				    fabs(p->f[i] - m->freq[j] * (s->scale ? s->scale[sc] : 1.0)) <= 1e-9 * p->f[i])
+					p->w[i] = 2 * M_PI * s->f_hz[i] * (1 + 1e-7);
+	}
+	for (size_t sc = 0; sc < ns; sc++) {
+		double fs = s->scale ? s->scale[sc] : 1.0;
+		if (!(fs > 0)) {
+			dva_err_set(e, "design plan: frequency scale %g is not positive", fs);
+			goto fail;
+		}
+		for (size_t i = 0; i < nf; i++)
+			for (size_t j = 0; j < J; j++) {
+				double wj = 2 * M_PI * m->freq[j] * fs, w = p->w[i];
+				p->d[(sc * nf + i) * J + j] =
+					1.0 / (m->mass[j] * (wj * wj - w * w + 2.0 * I * m->zeta[j] * wj * w));
+			}
+	}
+
+	/* residual flexibility of truncated modes, where the model has it */
+	for (size_t i = 0; i < m->nn; i++)
+		rpos[i] = -1;
+	for (size_t r = 0; r < m->nr; r++)
+		rpos[m->resid_node[r]] = (long)r;
+	double rs[(1 + DVA_MAX_INPUTS) * (1 + DVA_MAX_INPUTS)];
+	double *rcs = dva_xcalloc(nc * nS, sizeof *rcs, e);
+	if (!rcs)
+		goto fail;
+	for (size_t k = 0; k < nS; k++)
+		for (size_t l = 0; l < nS; l++)
+			rs[k * nS + l] = m->nr ? resid_of(m, rpos, &pts[k], &pts[l]) : 0;
+	if (m->nr) {
+		p->rcc = dva_xcalloc(nc * nc, sizeof *p->rcc, e);
+		if (!p->rcc) {
+			free(rcs);
+			goto fail;
+		}
+		for (size_t c = 0; c < nc; c++) {
+			point pc = {1, &p->cand[c], 1.0};
+			for (size_t k = 0; k < nS; k++)
+				rcs[c * nS + k] = resid_of(m, rpos, &pc, &pts[k]);
+			for (size_t c2 = 0; c2 < nc; c2++) {
+				point pc2 = {1, &p->cand[c2], 1.0};
+				p->rcc[c * nc + c2] = resid_of(m, rpos, &pc, &pc2);
+			}
+		}
+	}
+
+	for (size_t sc = 0; sc < ns; sc++) {
+		const double complex *d = p->d + sc * nf * J;
+		/* output and input points among themselves */
+		for (size_t i = 0; i < nf; i++)
+			for (size_t k = 0; k < nS; k++)
+				for (size_t l = k; l < nS; l++) {
+					double complex v = rs[k * nS + l];
+					for (size_t j = 0; j < J; j++)
+						v += phis[j * nS + k] * phis[j * nS + l] * d[i * J + j];
+					p->hss[((sc * nf + i) * nS + k) * nS + l] = v;
+					p->hss[((sc * nf + i) * nS + l) * nS + k] = v;
+				}
+		/* candidates to points: phic * [d_j(f) phis_jk] */
+		for (size_t j = 0; j < J; j++)
+			for (size_t i = 0; i < nf; i++)
+				for (size_t k = 0; k < nS; k++)
+					B[(j * nf + i) * nS + k] = d[i * J + j] * phis[j * nS + k];
+		mul_phi(p, p->phic, B, nf * nS, p->hcs + sc * nc * nf * nS, nf * nS);
+		/* candidate diagonal: phic^2 * [d_j(f)] */
+		for (size_t j = 0; j < J; j++)
+			for (size_t i = 0; i < nf; i++)
+				B[j * nf + i] = d[i * J + j];
+		mul_phi(p, phi2, B, nf, p->hdiag + sc * nc * nf, nf);
+		for (size_t c = 0; c < nc; c++)
+			for (size_t i = 0; i < nf; i++) {
+				for (size_t k = 0; k < nS; k++)
+					p->hcs[((sc * nc + c) * nf + i) * nS + k] += rcs[c * nS + k];
+				if (p->rcc)
+					p->hdiag[(sc * nc + c) * nf + i] += p->rcc[c * nc + c];
+			}
+		if (full) {
+			/* all pairs, in blocks of frequencies to bound the scratch matrix */
+			size_t fb = nf;
+			while (fb > 1 && (double)J * fb * nc * 16 > 32e6)
+				fb = (fb + 1) / 2;
+			double complex *B2 = dva_xcalloc(J * fb * nc, sizeof *B2, e);
+			if (!B2) {
+				free(rcs);
+				goto fail;
+			}
+			for (size_t f0 = 0; f0 < nf; f0 += fb) {
+				size_t nb = f0 + fb <= nf ? fb : nf - f0;
+				for (size_t j = 0; j < J; j++)
+					for (size_t i = 0; i < nb; i++)
+						for (size_t c = 0; c < nc; c++)
+							B2[(j * nb + i) * nc + c] = d[(f0 + i) * J + j] * p->phic[c * J + j];
+				mul_phi(p, p->phic, B2, nb * nc, p->hcc + sc * nc * nf * nc + f0 * nc, nf * nc);
+			}
+			free(B2);
+			if (p->rcc)
+				for (size_t c = 0; c < nc; c++)
+					for (size_t i = 0; i < nf; i++)
+						for (size_t c2 = 0; c2 < nc; c2++)
+							p->hcc[((sc * nc + c) * nf + i) * nc + c2] += p->rcc[c * nc + c2];
+		}
+	}
+	free(rcs), free(phis), free(phi2), free(rpos), free(B);
+	return p;
+fail:
+	free(phis), free(phi2), free(rpos), free(B);
+	dva_dplan_free(p);
+	return NULL;
+}
+
+static double complex pair(const dva_dplan *p, size_t sc, size_t i, size_t a, size_t b)
+{
+	if (a == b)
+		return p->hdiag[(sc * p->nc + a) * p->nf + i];
+	if (p->hcc)
+		return p->hcc[((sc * p->nc + a) * p->nf + i) * p->nc + b];
+	const double *pa = p->phic + a * p->J, *pb = p->phic + b * p->J;
+	const double complex *d = p->d + (sc * p->nf + i) * p->J;
+	double complex v = p->rcc ? p->rcc[a * p->nc + b] : 0;
+	for (size_t j = 0; j < p->J; j++)
+		v += pa[j] * pb[j] * d[j];
+	return v;
+}
+
+/* Small dense complex solve, column-major, through LAPACK. */
+static int solve(size_t n, size_t nrhs, double complex *G, double complex *X)
+{
+	if (n == 1) {
+		if (G[0] == 0)
+			return -1;
+		for (size_t r = 0; r < nrhs; r++)
+			X[r] /= G[0];
+		return 0;
+	}
+	lapack_int ipiv[DVA_DPLAN_MAXABS + DVA_MAX_INPUTS + 1];
+	lapack_int info = LAPACKE_zgesv_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)nrhs,
+	                                     (lapack_complex_double *)G, (lapack_int)n, ipiv,
+	                                     (lapack_complex_double *)X, (lapack_int)n);
+	return info == 0 ? 0 : -1;
+}
+
+int dva_dplan_response(const dva_dplan *p, size_t sc, const dva_dabs *a, size_t n, double complex *H)
+{
+	size_t nS = p->nS, nin = p->nin;
+	double complex G[DVA_DPLAN_MAXABS * DVA_DPLAN_MAXABS];
+	double complex X[DVA_DPLAN_MAXABS * (1 + DVA_MAX_INPUTS)];
+	double complex Hc[(1 + DVA_MAX_INPUTS) * (1 + DVA_MAX_INPUTS)];
+	if (n > DVA_DPLAN_MAXABS || sc >= p->ns)
+		return -1;
+	for (size_t i = 0; i < p->nf; i++) {
+		double w = p->w[i];
+		const double complex *hss = p->hss + (sc * p->nf + i) * nS * nS;
+		/* the columns we need: the force pattern (force) or every input (motion) */
+		size_t c0 = 1, nr = nS - 1;
+		for (size_t k = 0; k < nS * nS; k++)
+			Hc[k] = hss[k];
+		if (n > 0) {
+			for (size_t r = 0; r < n; r++) {
+				for (size_t q = 0; q < n; q++)
+					G[q * n + r] = pair(p, sc, i, a[r].cand, a[q].cand);
+				G[r * n + r] += 1.0 / (a[r].k + I * w * a[r].c) - 1.0 / (w * w * a[r].m);
+				const double complex *hcs = p->hcs + ((sc * p->nc + a[r].cand) * p->nf + i) * nS;
+				for (size_t q = 0; q < nr; q++)
+					X[q * n + r] = hcs[c0 + q];
+			}
+			if (solve(n, nr, G, X))
+				return -1;
+			/* Hc(k, c) = H(k, c) - sum_r H(k, P_r) X(r, c), for every row k */
+			for (size_t r = 0; r < n; r++) {
+				const double complex *hcs = p->hcs + ((sc * p->nc + a[r].cand) * p->nf + i) * nS;
+				for (size_t k = 0; k < nS; k++)
+					for (size_t q = 0; q < nr; q++)
+						Hc[k * nS + c0 + q] -= hcs[k] * X[q * n + r];
+			}
+		}
+		double complex out;
+		if (!p->motion) {
+			double complex hou = Hc[0 * nS + 1], huu = Hc[1 * nS + 1];
+			switch (p->kind) {
+			case DVA_RECEPTANCE: out = hou; break;
+			case DVA_MOBILITY: out = I * w * hou; break;
+			case DVA_ACCELERANCE: out = -w * w * hou; break;
+			default: out = hou / (huu / (double)nin); break;
+			}
+		} else {
+			/* prescribed equal motion u at the inputs: forces F = Hc_II^-1 1 u, output Hc_oI F */
+			double complex A[DVA_MAX_INPUTS * DVA_MAX_INPUTS], F[DVA_MAX_INPUTS];
+			for (size_t r = 0; r < nin; r++) {
+				for (size_t q = 0; q < nin; q++)
+					A[q * nin + r] = Hc[(1 + r) * nS + 1 + q];
+				F[r] = 1.0;
+			}
+			if (solve(nin, 1, A, F))
+				return -1;
+			out = 0;
+			for (size_t q = 0; q < nin; q++)
+				out += Hc[0 * nS + 1 + q] * F[q];
+		}
+		H[i] = out;
+	}
+	return 0;
+}
+
+const char *dva_objective_name(dva_objective o)
+{
+	static const char *const names[] = {"mean", "peak", "rms", "comfort"};
+	return (unsigned)o <= DVA_OBJ_COMFORT ? names[o] : "?";
+}
+
+double dva_objective_value(dva_objective o, const double complex *H, size_t nf, double pw)
+{
+	double acc = 0, mx = 0;
+	for (size_t i = 0; i < nf; i++) {
+		double a = cabs(H[i]);
+		if (a > mx)
+			mx = a;
+	}
+	switch (o) {
+	case DVA_OBJ_MEAN:
+		for (size_t i = 0; i < nf; i++)
+			acc += cabs(H[i]);
+		return acc / (double)nf;
+	case DVA_OBJ_RMS:
+		for (size_t i = 0; i < nf; i++)
+			acc += creal(H[i] * conj(H[i]));
+		return sqrt(acc / (double)nf);
+	case DVA_OBJ_PEAK:
+		if (!(pw > 0) || mx == 0)
+			return mx;
+		/* scaled by the max so that large p does not overflow */
+		for (size_t i = 0; i < nf; i++)
+			acc += pow(cabs(H[i]) / mx, pw);
+		return mx * pow(acc / (double)nf, 1.0 / pw);
+	default:
+		return mx;
+	}
+}

@@ -1,0 +1,319 @@
+/* Multi-absorber optimisation through NLopt: a seeded global stage, local
+ * refinement and discrete passes over the candidate nodes. See optimize.h. */
+#include <math.h>
+#include <nlopt.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "optimize.h"
+
+typedef struct job {
+	const dva_opt_spec *s;
+	size_t nf, nv;
+	double complex *H;
+	dva_opt_abs cur[DVA_DPLAN_MAXABS]; /* the design being evaluated */
+	dva_opt_abs best[DVA_DPLAN_MAXABS];
+	double best_val;
+	double pw;          /* p-norm order for the peak objective, 0: the exact max */
+	double mtotal;
+	size_t nevals, expect;
+	int stopped, failed;
+	nlopt_opt opt;      /* the running optimiser, for force_stop */
+} job;
+
+/* The objective of the design in j->cur, exact (pw 0) or smoothed. */
+static double eval_design(job *j, double pw, double *worst, double *mean)
+{
+	const dva_opt_spec *s = j->s;
+	dva_dabs d[DVA_DPLAN_MAXABS];
+	for (size_t k = 0; k < s->n; k++) {
+		d[k].cand = j->cur[k].cand, d[k].m = j->cur[k].m;
+		dva_opt_to_kc(&j->cur[k], &d[k].k, &d[k].c);
+	}
+	size_t ns = dva_dplan_ns(s->plan);
+	double wv = -INFINITY, wex = -INFINITY, sum = 0, sumex = 0;
+	for (size_t sc = 0; sc < ns; sc++) {
+		if (dva_dplan_response(s->plan, sc, d, s->n, j->H))
+			return HUGE_VAL;
+		double v, vex;
+		if (s->obj == DVA_OBJ_COMFORT) {
+			v = vex = s->ext(s->ext_data, dva_dplan_freqs(s->plan), j->H, j->nf);
+			if (!isfinite(v))
+				return HUGE_VAL;
+		} else {
+			v = dva_objective_value(s->obj, j->H, j->nf, pw);
+			vex = pw > 0 ? dva_objective_value(s->obj, j->H, j->nf, 0) : v;
+			if (!isfinite(v) || !isfinite(vex))
+				return HUGE_VAL;
+		}
+		if (v > wv)
+			wv = v;
+		if (vex > wex)
+			wex = vex;
+		sum += v, sumex += vex;
+	}
+	if (worst)
+		*worst = wex;
+	if (mean)
+		*mean = sumex / (double)ns;
+	/* keep the best design by the exact objective, whatever the stage optimises */
+	double exact = s->robust_mean ? sumex / (double)ns : wex;
+	if (exact < j->best_val) {
+		j->best_val = exact;
+		memcpy(j->best, j->cur, s->n * sizeof *j->cur);
+	}
+	j->nevals++;
+	if (s->progress && j->nevals % 64 == 0)
+		s->progress(s->progress_data, j->expect ? fmin(1.0, (double)j->nevals / (double)j->expect) : 0,
+		            j->best_val);
+	return s->robust_mean ? sum / (double)ns : wv;
+}
+
+/* The continuous variables: per absorber ln f, ln zeta, a mass weight. */
+static void decode(job *j, const double *x)
+{
+	const dva_opt_spec *s = j->s;
+	size_t v = 0;
+	double wsum = 0, wt[DVA_DPLAN_MAXABS];
+	for (size_t k = 0; k < s->n; k++) {
+		if (s->vary_freq)
+			j->cur[k].f = exp(x[v++]);
+		if (s->vary_zeta)
+			j->cur[k].zeta = exp(x[v++]);
+		if (s->vary_mass)
+			wt[k] = x[v++], wsum += wt[k];
+	}
+	if (s->vary_mass)
+		for (size_t k = 0; k < s->n; k++)
+			j->cur[k].m = j->mtotal * wt[k] / wsum;
+}
+
+static void encode(const job *j, const dva_opt_abs *a, double *x, double *lo, double *hi)
+{
+	const dva_opt_spec *s = j->s;
+	size_t v = 0;
+	double share = j->mtotal / (double)s->n, msh = s->mshare_min > 0 ? s->mshare_min : 0.2;
+	for (size_t k = 0; k < s->n; k++) {
+		if (s->vary_freq) {
+			lo[v] = log(s->fmin), hi[v] = log(s->fmax);
+			x[v] = fmin(hi[v], fmax(lo[v], log(a[k].f)));
+			v++;
+		}
+		if (s->vary_zeta) {
+			lo[v] = log(s->zmin), hi[v] = log(s->zmax);
+			x[v] = fmin(hi[v], fmax(lo[v], log(a[k].zeta)));
+			v++;
+		}
+		if (s->vary_mass) {
+			lo[v] = msh, hi[v] = 1.0 / msh;
+			x[v] = fmin(hi[v], fmax(lo[v], a[k].m / share));
+			v++;
+		}
+	}
+}
+
+static double objfun(unsigned n, const double *x, double *grad, void *data)
+{
+	job *j = data;
+	(void)n, (void)grad;
+	if (j->s->cancel && j->s->cancel(j->s->cancel_data)) {
+		j->stopped = 1;
+		if (j->opt)
+			nlopt_force_stop(j->opt);
+		return HUGE_VAL;
+	}
+	decode(j, x);
+	return eval_design(j, j->pw, NULL, NULL);
+}
+
+/* One NLopt run from x (updated in place to the run's result). */
+static void run(job *j, nlopt_algorithm alg, double pw, double *x, const double *lo, const double *hi,
+                size_t maxeval, double xtol)
+{
+	if (j->stopped || j->nv == 0)
+		return;
+	nlopt_opt o = nlopt_create(alg, (unsigned)j->nv);
+	if (!o) {
+		j->failed = 1;
+		return;
+	}
+	j->pw = pw;
+	j->opt = o;
+	nlopt_set_lower_bounds(o, lo);
+	nlopt_set_upper_bounds(o, hi);
+	nlopt_set_min_objective(o, objfun, j);
+	nlopt_set_maxeval(o, (int)maxeval);
+	nlopt_set_xtol_rel(o, xtol);
+	nlopt_set_ftol_rel(o, 1e-10);
+	if (alg == NLOPT_GN_CRS2_LM)
+		nlopt_set_population(o, (unsigned)(10 * (j->nv + 1)));
+	double f;
+	nlopt_result rc = nlopt_optimize(o, x, &f);
+	if (rc < 0 && rc != NLOPT_FORCED_STOP && rc != NLOPT_ROUNDOFF_LIMITED)
+		j->failed = 1;
+	nlopt_destroy(o);
+	j->opt = NULL;
+}
+
+/* Short local runs from several starts: the best design so far, the starting
+ * design with absorbers of a common frequency spread apart (the shape known
+ * optima of several absorbers on one mode have), and seeded random points. */
+static void multistart(job *j, double *x, double *lo, double *hi)
+{
+	const dva_opt_spec *s = j->s;
+	const double widths[] = {0.08, 0.16, 0.3};
+	size_t nrand = s->n + 1 < 6 ? s->n + 1 : 6;
+	dva_opt_abs st[DVA_DPLAN_MAXABS];
+	double pw = s->obj == DVA_OBJ_PEAK ? 16 : 0;
+	encode(j, j->best, x, lo, hi);
+	run(j, NLOPT_LN_BOBYQA, pw, x, lo, hi, 100 * j->nv, 1e-5);
+	for (size_t w = 0; w < sizeof widths / sizeof *widths && s->vary_freq; w++) {
+		memcpy(st, s->init, s->n * sizeof *st);
+		for (size_t k = 0; k < s->n; k++) {
+			/* the group of absorbers that start at this one's frequency */
+			size_t g = 0, rank = 0;
+			for (size_t q = 0; q < s->n; q++)
+				if (fabs(s->init[q].f - s->init[k].f) <= 0.01 * s->init[k].f) {
+					if (q < k)
+						rank++;
+					g++;
+				}
+			if (g > 1)
+				st[k].f = s->init[k].f * (1 + widths[w] * ((double)rank / (double)(g - 1) - 0.5));
+			if (s->vary_zeta)
+				st[k].zeta = fmin(s->zmax, fmax(s->zmin, widths[w] / 2));
+		}
+		encode(j, st, x, lo, hi);
+		run(j, NLOPT_LN_BOBYQA, pw, x, lo, hi, 100 * j->nv, 1e-5);
+	}
+	/* splitmix64 from the seed: the starts repeat exactly and do not share state between threads */
+	unsigned long long st64 = (unsigned long long)s->seed * 0x9E3779B97F4A7C15ull + 1;
+	for (size_t r = 0; r < nrand; r++) {
+		for (size_t v = 0; v < j->nv; v++) {
+			unsigned long long z = (st64 += 0x9E3779B97F4A7C15ull);
+			z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+			z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+			z ^= z >> 31;
+			x[v] = lo[v] + (hi[v] - lo[v]) * (double)(z >> 11) / 9007199254740992.0;
+		}
+		run(j, NLOPT_LN_BOBYQA, pw, x, lo, hi, 100 * j->nv, 1e-5);
+	}
+}
+
+/* Local refinement from the best design so far. */
+static void refine(job *j, double *x, double *lo, double *hi)
+{
+	encode(j, j->best, x, lo, hi);
+	memcpy(j->cur, j->best, j->s->n * sizeof *j->cur);
+	if (j->s->obj == DVA_OBJ_PEAK) {
+		run(j, NLOPT_LN_BOBYQA, 32, x, lo, hi, 300 * j->nv, 1e-7);
+		run(j, NLOPT_LN_BOBYQA, 128, x, lo, hi, 300 * j->nv, 1e-8);
+		encode(j, j->best, x, lo, hi);
+		run(j, NLOPT_LN_SBPLX, 0, x, lo, hi, 300 * j->nv, 1e-9);
+	} else {
+		run(j, NLOPT_LN_BOBYQA, 0, x, lo, hi, 400 * j->nv, 1e-8);
+	}
+}
+
+int dva_opt_evaluate(const dva_dplan *p, const dva_opt_abs *a, size_t n, dva_objective obj,
+                     dva_ext_objective ext, void *ext_data, double *worst, double *mean, dva_err *e)
+{
+	dva_opt_spec s = {.plan = p, .n = n, .obj = obj, .ext = ext, .ext_data = ext_data};
+	job j = {.s = &s, .nf = dva_dplan_nf(p), .best_val = HUGE_VAL};
+	if (n > DVA_DPLAN_MAXABS)
+		return dva_err_set(e, "at most %d absorbers", DVA_DPLAN_MAXABS);
+	if (obj == DVA_OBJ_COMFORT && !ext)
+		return dva_err_set(e, "objective comfort needs a loaded signal");
+	j.H = dva_xcalloc(j.nf, sizeof *j.H, e);
+	if (!j.H)
+		return -1;
+	memcpy(j.cur, a, n * sizeof *a);
+	double v = eval_design(&j, 0, worst, mean);
+	free(j.H);
+	if (!isfinite(v))
+		return dva_err_set(e, "the coupled system is singular for this design");
+	return 0;
+}
+
+int dva_optimize(const dva_opt_spec *s, dva_opt_abs *out, dva_opt_result *r, dva_err *e)
+{
+	if (s->n == 0 || s->n > DVA_DPLAN_MAXABS)
+		return dva_err_set(e, "optimize: between 1 and %d absorbers (got %zu)", DVA_DPLAN_MAXABS, s->n);
+	if (s->obj == DVA_OBJ_COMFORT && !s->ext)
+		return dva_err_set(e, "objective comfort needs a loaded signal");
+	if (s->vary_freq && !(s->fmin > 0 && s->fmax > s->fmin))
+		return dva_err_set(e, "optimize: bad frequency bounds %g..%g Hz", s->fmin, s->fmax);
+	if (s->vary_zeta && !(s->zmin > 0 && s->zmax > s->zmin))
+		return dva_err_set(e, "optimize: bad damping bounds %g..%g", s->zmin, s->zmax);
+	job j = {.s = s, .nf = dva_dplan_nf(s->plan), .best_val = HUGE_VAL};
+	j.nv = (size_t)(s->vary_freq + s->vary_zeta + s->vary_mass) * s->n;
+	for (size_t k = 0; k < s->n; k++)
+		j.mtotal += s->init[k].m;
+	size_t budget = s->budget ? s->budget : 150 * (j.nv ? j.nv : 1);
+	j.expect = budget + 1500 * j.nv + (s->vary_node ? 400 : 0);
+	j.H = dva_xcalloc(j.nf, sizeof *j.H, e);
+	double *x = dva_xcalloc(3 * (j.nv + 1), sizeof *x, e);
+	if (!j.H || !x) {
+		free(j.H), free(x);
+		return -1;
+	}
+	double *lo = x + j.nv + 1, *hi = lo + j.nv + 1;
+	memcpy(j.cur, s->init, s->n * sizeof *s->init);
+	eval_design(&j, 0, NULL, NULL);
+	if (r)
+		r->start = j.best_val;
+
+	/* global stage */
+	encode(&j, s->init, x, lo, hi);
+	nlopt_srand(s->seed);
+	run(&j, NLOPT_GN_CRS2_LM, s->obj == DVA_OBJ_PEAK ? 16 : 0, x, lo, hi, budget, 1e-6);
+	multistart(&j, x, lo, hi);
+	refine(&j, x, lo, hi);
+
+	/* discrete passes over the candidate nodes, each followed by a local refinement */
+	size_t nc = dva_dplan_ncand(s->plan);
+	if (s->vary_node) {
+		for (int round = 0; round < 6 && !j.stopped; round++) {
+			int moved = 0;
+			for (size_t k = 0; k < s->n && !j.stopped; k++) {
+				memcpy(j.cur, j.best, s->n * sizeof *j.cur);
+				size_t keep = j.best[k].cand;
+				double before = j.best_val;
+				for (size_t c = 0; c < nc && !j.stopped; c++) {
+					if (c == keep || (s->allowed && !s->allowed[k * nc + c]))
+						continue;
+					if (s->cancel && s->cancel(s->cancel_data)) {
+						j.stopped = 1;
+						break;
+					}
+					memcpy(j.cur, j.best, s->n * sizeof *j.cur);
+					j.cur[k].cand = c;
+					eval_design(&j, 0, NULL, NULL);
+				}
+				if (j.best_val < before)
+					moved = 1;
+			}
+			if (!moved)
+				break;
+			refine(&j, x, lo, hi);
+		}
+	}
+
+	memcpy(out, j.best, s->n * sizeof *out);
+	memcpy(j.cur, j.best, s->n * sizeof *j.cur);
+	double worst = 0, mean = 0;
+	int stopped = j.stopped;
+	eval_design(&j, 0, &worst, &mean);
+	if (r) {
+		r->value = s->robust_mean ? mean : worst;
+		r->worst = worst, r->mean = mean;
+		r->nevals = j.nevals;
+		r->stopped = stopped;
+	}
+	if (s->progress)
+		s->progress(s->progress_data, 1.0, j.best_val);
+	free(j.H), free(x);
+	if (j.failed && !stopped)
+		return dva_err_set(e, "optimize: NLopt failed");
+	return 0;
+}

@@ -1,0 +1,99 @@
+/* The optimiser against the known multi-absorber optima on an undamped 1-DOF
+ * primary (REFERENCES.md section 1: total mass ratio 0.05, minimax peak of
+ * |X k/F|: N=2 5.695, N=3 5.407, derived by multi-start optimisation), the
+ * single-absorber H-infinity optimum, and repeatability with the same seed.
+ * The final peaks are measured independently with dva_sdof_peak. */
+#include <math.h>
+#include <string.h>
+
+#include "core/optimize.h"
+#include "core/rules.h"
+#include "tap.h"
+
+/* a 1-DOF primary: w_s = 1 rad/s, mass 1, so that |X k/F| is the receptance */
+static double freq1 = 1 / (2 * M_PI), mass1 = 1, zeta1 = 0, phi1 = 1;
+static dva_node node1 = {1, 0, 0, 0};
+static dva_model sdof = {.nn = 1, .nm = 1, .nodes = &node1, .freq = &freq1, .mass = &mass1,
+                         .zeta = &zeta1, .phi = &phi1, .dof = 'z'};
+
+static dva_dplan *plan_sdof(double *f, size_t nf, dva_err *e)
+{
+	dva_excitation x = {.nin = 1, .in = {0}, .out = 0, .kind = DVA_RECEPTANCE};
+	size_t cand = 0;
+	dva_dplan_spec ps = {.model = &sdof, .x = &x, .f_hz = f, .nf = nf, .cand = &cand, .nc = 1};
+	return dva_dplan_new(&ps, e);
+}
+
+static double true_peak(const dva_opt_abs *a, size_t n)
+{
+	double mu[8], f[8], z[8];
+	for (size_t k = 0; k < n; k++)
+		mu[k] = a[k].m, f[k] = a[k].f * 2 * M_PI, z[k] = a[k].zeta;
+	return dva_sdof_peak(0, n, mu, f, z, 0.5, 1.5, 20000, NULL);
+}
+
+static int run(size_t n, unsigned long seed, dva_opt_abs *out, dva_opt_result *r, const dva_dplan *p)
+{
+	dva_err e;
+	dva_opt_abs init[8];
+	for (size_t k = 0; k < n; k++)
+		init[k] = (dva_opt_abs){0, freq1 * (0.9 + 0.1 * (double)k / (double)n), 0.05, 0.05 / (double)n};
+	dva_opt_spec s = {.plan = p, .n = n, .init = init, .vary_freq = 1, .vary_zeta = 1, .vary_mass = 1,
+	                  .fmin = 0.7 * freq1, .fmax = 1.2 * freq1, .zmin = 0.003, .zmax = 0.5,
+	                  .mshare_min = 0.25, .obj = DVA_OBJ_PEAK, .seed = seed};
+	int rc = dva_optimize(&s, out, r, &e);
+	if (rc)
+		diag("%s", e.msg);
+	return rc;
+}
+
+int main(void)
+{
+	dva_err e;
+	/* frequency grid over the two peaks */
+	size_t nf = 1201;
+	double f[1201];
+	for (size_t i = 0; i < nf; i++)
+		f[i] = freq1 * (0.7 + 0.6 * (double)i / (double)(nf - 1));
+	dva_dplan *p = plan_sdof(f, nf, &e);
+	ok(p != NULL, "plan");
+
+	/* the plan against the closed-form 2-DOF response */
+	double complex H[1201];
+	dva_dabs one = {0, 0.05, 0, 0};
+	one.k = 0.05 * 0.95 * 0.95, one.c = 2 * 0.05 * 0.95 * 0.1;
+	dva_dplan_response(p, 0, &one, 1, H);
+	double mu = 0.05, fa = 0.95, za = 0.1, maxerr = 0;
+	for (size_t i = 0; i < nf; i++) {
+		double a = dva_sdof_amp(f[i] * 2 * M_PI, 0, 1, &mu, &fa, &za);
+		maxerr = fmax(maxerr, fabs(cabs(H[i]) - a) / a);
+	}
+	/* 1e-6: the plan evaluates a hair above the undamped mode when a grid point falls on it */
+	ok(maxerr < 1e-6, "plan response equals the 2-DOF closed form (max rel err %.2e)", maxerr);
+
+	dva_opt_abs out[8], out2[8];
+	dva_opt_result r, r2;
+	/* one absorber: the optimum is Nishihara-Asami's */
+	ok(run(1, 1, out, &r, p) == 0, "optimize 1 absorber");
+	double pk = true_peak(out, 1);
+	ok(pk <= 6.40792 * 1.002, "1 absorber: peak %.5f within 0.2%% of 6.40792 or lower", pk);
+
+	const double want[] = {0, 0, 5.695, 5.407};
+	for (size_t n = 2; n <= 3; n++) {
+		ok(run(n, 7, out, &r, p) == 0, "optimize %zu absorbers", n);
+		pk = true_peak(out, n);
+		double tm = 0;
+		for (size_t k = 0; k < n; k++)
+			tm += out[k].m;
+		ok(pk <= want[n] * 1.005, "%zu absorbers: peak %.5f <= %.3f + 0.5%% (%zu evaluations)", n, pk,
+		   want[n], r.nevals);
+		ok(pk >= want[n] * 0.99, "%zu absorbers: peak %.5f not below the known optimum by more than 1%%", n, pk);
+		is_close(tm, 0.05, 1e-12, 0, "total mass kept");
+		for (size_t k = 0; k < n; k++)
+			diag("absorber %zu: f/fs %.5f zeta %.5f mu %.5f", k, out[k].f / freq1, out[k].zeta, out[k].m);
+		ok(run(n, 7, out2, &r2, p) == 0 && memcmp(out, out2, n * sizeof *out) == 0 && r.value == r2.value,
+		   "%zu absorbers: the same seed repeats exactly", n);
+	}
+	dva_dplan_free(p);
+	return done_testing();
+}
