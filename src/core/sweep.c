@@ -1,0 +1,204 @@
+/* Parameter studies on design plans, in parallel over points (see sweep.h). */
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sweep.h"
+
+int dva_sweep_tune_rule(const dva_model *m, size_t node, size_t j, dva_rule r, dva_opt_abs *a, dva_err *e)
+{
+	double phi = dva_model_phi(m, node, j);
+	/* on a node line the mode cannot see the absorber: tune as for a vanishing mass */
+	double mu = phi * phi * a->m / m->mass[j];
+	if (!(mu > 1e-12))
+		mu = 1e-12;
+	double f, z;
+	if (dva_rule_params(r, mu, m->zeta[j], &f, &z, e))
+		return -1;
+	a->f = f * m->freq[j];
+	a->zeta = z;
+	return 0;
+}
+
+typedef struct shared {
+	const dva_sweep_spec *s;
+	dva_sweep_row *rows;
+	pthread_mutex_t lock;
+	size_t next, finished;
+	int failed, stopped;
+	dva_err err;
+} shared;
+
+static int one_point(shared *sh, size_t i, double complex *H, dva_err *e)
+{
+	const dva_sweep_spec *s = sh->s;
+	dva_sweep_row *row = &sh->rows[i];
+	dva_sweep_design d;
+	memset(&d, 0, sizeof d);
+	for (size_t k = 0; k < DVA_DPLAN_MAXABS; k++)
+		d.mode[k] = -1;
+	if (s->setup(s->setup_data, i, &d, e))
+		return -1;
+	if (d.n > DVA_DPLAN_MAXABS)
+		return dva_err_set(e, "point %zu: too many absorbers (%zu)", i + 1, d.n);
+	if (s->retune == DVA_RETUNE_RULE) {
+		for (size_t k = 0; k < d.n; k++)
+			if (d.mode[k] >= 0 &&
+			    dva_sweep_tune_rule(s->model, dva_dplan_node(s->band, d.a[k].cand), (size_t)d.mode[k], s->rule,
+			                        &d.a[k], e))
+				return -1;
+	}
+	row->objective = NAN;
+	if (s->retune == DVA_RETUNE_OPTIMIZE && d.n > 0) {
+		dva_opt_spec o = s->opt;
+		dva_opt_result r;
+		dva_opt_abs best[DVA_DPLAN_MAXABS];
+		o.plan = s->band, o.n = d.n, o.init = d.a;
+		o.progress = NULL;
+		o.cancel = s->cancel, o.cancel_data = s->cancel_data;
+		if (dva_optimize(&o, best, &r, e))
+			return -1;
+		memcpy(d.a, best, d.n * sizeof *best);
+		row->objective = r.value;
+	}
+	dva_dabs a[DVA_DPLAN_MAXABS];
+	for (size_t k = 0; k < d.n; k++) {
+		a[k].cand = d.a[k].cand, a[k].m = d.a[k].m;
+		dva_opt_to_kc(&d.a[k], &a[k].k, &a[k].c);
+	}
+	size_t nf = dva_dplan_nf(s->band);
+	if (dva_dplan_response(s->band, 0, a, d.n, H))
+		return dva_err_set(e, "point %zu: the coupled system is singular", i + 1);
+	row->peak = dva_objective_value(DVA_OBJ_PEAK, H, nf, 0);
+	row->mean = dva_objective_value(DVA_OBJ_MEAN, H, nf, 0);
+	row->rms = dva_objective_value(DVA_OBJ_RMS, H, nf, 0);
+	if (isnan(row->objective))
+		row->objective = row->peak;
+	row->comfort = NAN;
+	if (s->full) {
+		size_t nff = dva_dplan_nf(s->full);
+		row->curve = malloc(nff * sizeof *row->curve);
+		if (!row->curve)
+			return dva_err_set(e, "out of memory");
+		if (dva_dplan_response(s->full, 0, a, d.n, row->curve))
+			return dva_err_set(e, "point %zu: the coupled system is singular", i + 1);
+		if (s->comfort)
+			row->comfort = s->comfort(s->comfort_data, dva_dplan_freqs(s->full), row->curve, nff);
+	}
+	row->d = d;
+	row->done = 1;
+	return 0;
+}
+
+static void *worker(void *arg)
+{
+	shared *sh = arg;
+	const dva_sweep_spec *s = sh->s;
+	size_t nf = dva_dplan_nf(s->band);
+	double complex *H = malloc(nf * sizeof *H);
+	dva_err e;
+	if (!H) {
+		pthread_mutex_lock(&sh->lock);
+		sh->failed = 1;
+		dva_err_set(&sh->err, "out of memory");
+		pthread_mutex_unlock(&sh->lock);
+		return NULL;
+	}
+	for (;;) {
+		pthread_mutex_lock(&sh->lock);
+		if (sh->failed || sh->stopped || sh->next >= s->npoints) {
+			pthread_mutex_unlock(&sh->lock);
+			break;
+		}
+		size_t i = sh->next++;
+		pthread_mutex_unlock(&sh->lock);
+		if (s->cancel && s->cancel(s->cancel_data)) {
+			pthread_mutex_lock(&sh->lock);
+			sh->stopped = 1;
+			pthread_mutex_unlock(&sh->lock);
+			break;
+		}
+		int rc = one_point(sh, i, H, &e);
+		pthread_mutex_lock(&sh->lock);
+		if (rc && !sh->failed) {
+			sh->failed = 1;
+			sh->err = e;
+		}
+		sh->finished++;
+		pthread_mutex_unlock(&sh->lock);
+	}
+	free(H);
+	return NULL;
+}
+
+/* The calling thread works too and reports progress between its points. */
+static void *main_worker(shared *sh)
+{
+	const dva_sweep_spec *s = sh->s;
+	size_t nf = dva_dplan_nf(s->band);
+	double complex *H = malloc(nf * sizeof *H);
+	dva_err e;
+	for (;;) {
+		pthread_mutex_lock(&sh->lock);
+		if (!H || sh->failed || sh->stopped || sh->next >= s->npoints) {
+			if (!H && !sh->failed)
+				sh->failed = 1, dva_err_set(&sh->err, "out of memory");
+			pthread_mutex_unlock(&sh->lock);
+			break;
+		}
+		size_t i = sh->next++;
+		pthread_mutex_unlock(&sh->lock);
+		if (s->cancel && s->cancel(s->cancel_data)) {
+			pthread_mutex_lock(&sh->lock);
+			sh->stopped = 1;
+			pthread_mutex_unlock(&sh->lock);
+			break;
+		}
+		int rc = one_point(sh, i, H, &e);
+		pthread_mutex_lock(&sh->lock);
+		if (rc && !sh->failed)
+			sh->failed = 1, sh->err = e;
+		sh->finished++;
+		double frac = (double)sh->finished / (double)s->npoints;
+		pthread_mutex_unlock(&sh->lock);
+		if (s->progress)
+			s->progress(s->progress_data, frac);
+	}
+	free(H);
+	return NULL;
+}
+
+int dva_sweep_run(const dva_sweep_spec *s, dva_sweep_row *rows, dva_err *e)
+{
+	if (s->npoints == 0)
+		return dva_err_set(e, "sweep: no points");
+	shared sh = {.s = s, .rows = rows};
+	pthread_mutex_init(&sh.lock, NULL);
+	unsigned nt = s->nthreads > 1 ? s->nthreads : 1;
+	if (nt > s->npoints)
+		nt = (unsigned)s->npoints;
+	pthread_t th[64];
+	unsigned started = 0;
+	for (unsigned t = 1; t < nt && t < 64; t++)
+		if (pthread_create(&th[started], NULL, worker, &sh) == 0)
+			started++;
+	main_worker(&sh);
+	for (unsigned t = 0; t < started; t++)
+		pthread_join(th[t], NULL);
+	pthread_mutex_destroy(&sh.lock);
+	if (sh.failed) {
+		*e = sh.err;
+		return -1;
+	}
+	return 0;
+}
+
+void dva_sweep_rows_free(dva_sweep_row *rows, size_t n)
+{
+	if (!rows)
+		return;
+	for (size_t i = 0; i < n; i++)
+		free(rows[i].curve);
+	free(rows);
+}
