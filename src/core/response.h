@@ -44,6 +44,31 @@ int dva_response(const dva_model *m, const dva_absorber *a, size_t na,
                  const dva_excitation *x, dva_solver solver,
                  const double *f_hz, size_t nf, double complex *H, dva_err *e);
 
+/* The same at one frequency (Hz), without any setup over a grid: cheap
+ * enough for peak refinement (fast: O(J P^2) for P points involved). */
+int dva_response_at(const dva_model *m, const dva_absorber *a, size_t na, const dva_excitation *x,
+                    dva_solver solver, double f_hz, double complex *H, dva_err *e);
+
+/* Inputs within the model, distinct, 1..DVA_MAX_INPUTS of them; a known kind. */
+int dva_excitation_check(const dva_model *m, const dva_excitation *x, dva_err *e);
+
+/* A plan for repeated fast evaluations with the model, the excitation and the
+ * frequencies fixed while the absorbers change (values, nodes, number). It
+ * keeps the modal receptances of the grid and caches, per attachment node, its
+ * receptance rows to the excitation points and, per pair of attachment nodes,
+ * their mutual row; an evaluation then costs one small solve per frequency
+ * (plus one dgemm for nodes not seen before). The model must stay alive and
+ * unchanged while the plan lives; f_hz is copied. */
+typedef struct dva_resp_plan dva_resp_plan;
+dva_resp_plan *dva_resp_plan_new(const dva_model *m, const dva_excitation *x, const double *f_hz, size_t nf,
+                                 dva_err *e);
+/* H has the plan's nf values. Same result as dva_response with the fast solver. */
+int dva_resp_plan_eval(dva_resp_plan *p, const dva_absorber *a, size_t na, double complex *H, dva_err *e);
+/* One frequency off the grid, for the plan's model and excitation. */
+int dva_resp_plan_eval_at(dva_resp_plan *p, const dva_absorber *a, size_t na, double f_hz, double complex *H,
+                          dva_err *e);
+void dva_resp_plan_free(dva_resp_plan *p);
+
 /* Frequency grids. */
 typedef struct dva_grid {
 	double fmin, fmax; /* Hz */

@@ -1,0 +1,393 @@
+/* The modal model: allocation, validation with a label index, lookups, and the
+ * built-in models (a single degree of freedom and a simply supported
+ * Kirchhoff plate). */
+#include "model.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+dva_model *dva_model_new(size_t nn, size_t nm, dva_err *e)
+{
+	if (nn == 0)
+		return dva_err_set(e, "a model needs at least one node"), NULL;
+	if (nm > ((size_t)-1) / sizeof(double) / nn)
+		return dva_err_set(e, "model too large (%zu nodes x %zu modes)", nn, nm), NULL;
+	dva_model *m = dva_xcalloc(1, sizeof *m, e);
+	if (!m)
+		return NULL;
+	m->nn = nn;
+	m->nm = nm;
+	m->dof = 'z';
+	m->nodes = dva_xcalloc(nn, sizeof *m->nodes, e);
+	m->freq = dva_xcalloc(nm, sizeof *m->freq, e);
+	m->mass = dva_xcalloc(nm, sizeof *m->mass, e);
+	m->zeta = dva_xcalloc(nm, sizeof *m->zeta, e);
+	m->phi = dva_xcalloc(nn * nm, sizeof *m->phi, e);
+	m->by_label = dva_xcalloc(nn, sizeof *m->by_label, e);
+	if (!m->nodes || !m->freq || !m->mass || !m->zeta || !m->phi || !m->by_label) {
+		dva_model_free(m);
+		return NULL;
+	}
+	return m;
+}
+
+void dva_model_free(dva_model *m)
+{
+	if (!m)
+		return;
+	free(m->nodes);
+	free(m->freq);
+	free(m->mass);
+	free(m->zeta);
+	free(m->phi);
+	free(m->by_label);
+	free(m->resid_node);
+	free(m->resid);
+	free(m);
+}
+
+dva_model *dva_model_copy(const dva_model *s, dva_err *e)
+{
+	dva_model *m = dva_model_new(s->nn, s->nm, e);
+	if (!m)
+		return NULL;
+	memcpy(m->nodes, s->nodes, s->nn * sizeof *m->nodes);
+	memcpy(m->freq, s->freq, s->nm * sizeof *m->freq);
+	memcpy(m->mass, s->mass, s->nm * sizeof *m->mass);
+	memcpy(m->zeta, s->zeta, s->nm * sizeof *m->zeta);
+	memcpy(m->phi, s->phi, s->nn * s->nm * sizeof *m->phi);
+	memcpy(m->by_label, s->by_label, s->nn * sizeof *m->by_label);
+	m->dof = s->dof;
+	m->mass_assumed = s->mass_assumed;
+	memcpy(m->source, s->source, sizeof m->source);
+	if (s->nr) {
+		m->resid_node = dva_xcalloc(s->nr, sizeof *m->resid_node, e);
+		m->resid = dva_xcalloc(s->nr * s->nr, sizeof *m->resid, e);
+		if (!m->resid_node || !m->resid) {
+			dva_model_free(m);
+			return NULL;
+		}
+		m->nr = s->nr;
+		memcpy(m->resid_node, s->resid_node, s->nr * sizeof *m->resid_node);
+		memcpy(m->resid, s->resid, s->nr * s->nr * sizeof *m->resid);
+	}
+	return m;
+}
+
+/* The label index is sorted with qsort, which needs the model through a
+ * comparison without context: sort (label, index) pairs instead. */
+typedef struct label_ix {
+	long label;
+	size_t ix;
+} label_ix;
+
+static int cmp_label_ix(const void *a, const void *b)
+{
+	const label_ix *x = a, *y = b;
+	if (x->label != y->label)
+		return x->label < y->label ? -1 : 1;
+	return x->ix < y->ix ? -1 : x->ix > y->ix;
+}
+
+int dva_model_finish(dva_model *m, dva_err *e)
+{
+	if (!m || m->nn == 0)
+		return dva_err_set(e, "model has no nodes");
+	if (m->nm == 0)
+		return dva_err_set(e, "model has no modes");
+	if (m->dof != 'x' && m->dof != 'y' && m->dof != 'z')
+		return dva_err_set(e, "model DOF must be x, y or z (got '%c')", m->dof ? m->dof : '?');
+	for (size_t j = 0; j < m->nm; j++) {
+		if (!isfinite(m->freq[j]) || m->freq[j] <= 0)
+			return dva_err_set(e, "mode %zu: frequency must be a finite number > 0 Hz (got %g)", j + 1,
+			                   m->freq[j]);
+		if (!isfinite(m->mass[j]) || m->mass[j] <= 0)
+			return dva_err_set(e, "mode %zu: modal mass must be a finite number > 0 kg (got %g)", j + 1,
+			                   m->mass[j]);
+		if (!isfinite(m->zeta[j]) || m->zeta[j] < 0)
+			return dva_err_set(e, "mode %zu: damping ratio must be a finite number >= 0 (got %g)", j + 1,
+			                   m->zeta[j]);
+	}
+	for (size_t i = 0; i < m->nn; i++) {
+		const dva_node *n = &m->nodes[i];
+		if (!isfinite(n->x) || !isfinite(n->y) || !isfinite(n->z))
+			return dva_err_set(e, "node %ld: coordinates must be finite numbers", n->label);
+		for (size_t j = 0; j < m->nm; j++)
+			if (!isfinite(m->phi[i * m->nm + j]))
+				return dva_err_set(e, "node %ld, mode %zu: shape value must be a finite number (got %g)",
+				                   n->label, j + 1, m->phi[i * m->nm + j]);
+	}
+	label_ix *t = dva_xcalloc(m->nn, sizeof *t, e);
+	if (!t)
+		return -1;
+	for (size_t i = 0; i < m->nn; i++) {
+		t[i].label = m->nodes[i].label;
+		t[i].ix = i;
+	}
+	qsort(t, m->nn, sizeof *t, cmp_label_ix);
+	for (size_t i = 1; i < m->nn; i++)
+		if (t[i].label == t[i - 1].label) {
+			long lab = t[i].label;
+			size_t a = t[i - 1].ix, b = t[i].ix;
+			free(t);
+			return dva_err_set(e, "duplicate node label %ld (nodes %zu and %zu)", lab, a + 1, b + 1);
+		}
+	for (size_t i = 0; i < m->nn; i++)
+		m->by_label[i] = t[i].ix;
+	free(t);
+	if (m->nr) {
+		if (!m->resid_node || !m->resid)
+			return dva_err_set(e, "residual flexibility: %zu nodes declared but no data", m->nr);
+		for (size_t a = 0; a < m->nr; a++) {
+			if (m->resid_node[a] >= m->nn)
+				return dva_err_set(e, "residual flexibility: node index %zu is outside the model",
+				                   m->resid_node[a]);
+			for (size_t b = 0; b < a; b++)
+				if (m->resid_node[a] == m->resid_node[b])
+					return dva_err_set(e, "residual flexibility: node %ld appears twice",
+					                   m->nodes[m->resid_node[a]].label);
+		}
+		for (size_t a = 0; a < m->nr; a++)
+			for (size_t b = 0; b < m->nr; b++) {
+				double v = m->resid[a * m->nr + b], w = m->resid[b * m->nr + a];
+				if (!isfinite(v))
+					return dva_err_set(e, "residual flexibility: value %zu,%zu is not finite", a + 1, b + 1);
+				if (fabs(v - w) > 1e-9 * (fabs(v) + fabs(w)))
+					return dva_err_set(e, "residual flexibility: matrix is not symmetric at %zu,%zu (%g vs %g)",
+					                   a + 1, b + 1, v, w);
+			}
+	}
+	return 0;
+}
+
+/* bsearch hands the comparison the key and one element of by_label; the key
+ * carries the model so that the element (a node index) can be resolved. */
+typedef struct label_key {
+	long label;
+	const dva_model *m;
+} label_key;
+
+static int cmp_key_node(const void *key, const void *elem)
+{
+	const label_key *k = key;
+	long l = k->m->nodes[*(const size_t *)elem].label;
+	return k->label < l ? -1 : k->label > l;
+}
+
+long dva_model_find(const dva_model *m, long label)
+{
+	label_key k = {label, m};
+	const size_t *p = bsearch(&k, m->by_label, m->nn, sizeof *m->by_label, cmp_key_node);
+	return p ? (long)*p : -1;
+}
+
+size_t dva_model_nearest(const dva_model *m, double x, double y, double z, int use_z)
+{
+	size_t best = 0;
+	double bd = INFINITY;
+	for (size_t i = 0; i < m->nn; i++) {
+		double dx = m->nodes[i].x - x, dy = m->nodes[i].y - y, dz = use_z ? m->nodes[i].z - z : 0;
+		double d = dx * dx + dy * dy + dz * dz;
+		if (d < bd) {
+			bd = d;
+			best = i;
+		}
+	}
+	return best;
+}
+
+size_t dva_model_antinode(const dva_model *m, size_t j)
+{
+	size_t best = 0;
+	double bv = -1;
+	for (size_t i = 0; i < m->nn; i++) {
+		double v = fabs(m->phi[i * m->nm + j]);
+		if (v > bv) {
+			bv = v;
+			best = i;
+		}
+	}
+	return best;
+}
+
+double dva_model_phimax(const dva_model *m, size_t j)
+{
+	return fabs(m->phi[dva_model_antinode(m, j) * m->nm + j]);
+}
+
+int dva_model_keep_modes(dva_model *m, const unsigned char *keep, dva_err *e)
+{
+	size_t nk = 0;
+	for (size_t j = 0; j < m->nm; j++)
+		nk += keep[j] != 0;
+	if (nk == 0)
+		return dva_err_set(e, "no modes left to keep");
+	double *phi = dva_xcalloc(m->nn * nk, sizeof *phi, e);
+	if (!phi)
+		return -1;
+	for (size_t i = 0; i < m->nn; i++)
+		for (size_t j = 0, k = 0; j < m->nm; j++)
+			if (keep[j])
+				phi[i * nk + k++] = m->phi[i * m->nm + j];
+	for (size_t j = 0, k = 0; j < m->nm; j++)
+		if (keep[j]) {
+			m->freq[k] = m->freq[j];
+			m->mass[k] = m->mass[j];
+			m->zeta[k] = m->zeta[j];
+			k++;
+		}
+	free(m->phi);
+	m->phi = phi;
+	m->nm = nk;
+	return 0;
+}
+
+dva_model *dva_model_sdof(double f_hz, double mass, double zeta, dva_err *e)
+{
+	if (!isfinite(f_hz) || f_hz <= 0)
+		return dva_err_set(e, "freq must be a finite number > 0 Hz (got %g)", f_hz), NULL;
+	if (!isfinite(mass) || mass <= 0)
+		return dva_err_set(e, "mass must be a finite number > 0 kg (got %g)", mass), NULL;
+	if (!isfinite(zeta) || zeta < 0)
+		return dva_err_set(e, "zeta must be a finite number >= 0 (got %g)", zeta), NULL;
+	dva_model *m = dva_model_new(1, 1, e);
+	if (!m)
+		return NULL;
+	m->nodes[0].label = 1;
+	m->freq[0] = f_hz;
+	m->mass[0] = mass;
+	m->zeta[0] = zeta;
+	m->phi[0] = 1;
+	snprintf(m->source, sizeof m->source, "sdof freq %g Hz mass %g kg zeta %g", f_hz, mass, zeta);
+	if (dva_model_finish(m, e)) {
+		dva_model_free(m);
+		return NULL;
+	}
+	return m;
+}
+
+/* sin(pi * k / n) with exact zeros on nodal lines: reduce k modulo 2n in
+ * integers so that nodes on a nodal line get 0, not 1e-16. */
+static double sin_pi_ratio(size_t k, size_t n)
+{
+	size_t r = k % (2 * n);
+	if (r == 0 || r == n)
+		return 0;
+	if (r > n)
+		return -sin_pi_ratio(r - n, n);
+	if (2 * r > n)
+		r = n - r; /* sin(pi - t) = sin t: keep the argument small for accuracy */
+	return sin(M_PI * (double)r / (double)n);
+}
+
+typedef struct plate_mode {
+	double w;
+	size_t m, n;
+} plate_mode;
+
+static int cmp_plate_mode(const void *a, const void *b)
+{
+	const plate_mode *x = a, *y = b;
+	if (x->w != y->w)
+		return x->w < y->w ? -1 : 1;
+	if (x->m != y->m)
+		return x->m < y->m ? -1 : 1;
+	return x->n < y->n ? -1 : x->n > y->n;
+}
+
+dva_model *dva_model_plate(const dva_plate_spec *s, dva_err *e)
+{
+	const struct {
+		const char *name;
+		double v;
+	} pos[] = {{"lx", s->lx}, {"ly", s->ly}, {"thickness", s->h}, {"E", s->E}, {"rho", s->rho}};
+	for (size_t i = 0; i < sizeof pos / sizeof pos[0]; i++)
+		if (!isfinite(pos[i].v) || pos[i].v <= 0)
+			return dva_err_set(e, "plate %s must be a finite number > 0 (got %g)", pos[i].name, pos[i].v), NULL;
+	if (!isfinite(s->nu) || s->nu <= -1 || s->nu >= 0.5)
+		return dva_err_set(e, "plate nu must be in (-1, 0.5) (got %g)", s->nu), NULL;
+	if (!isfinite(s->zeta) || s->zeta < 0)
+		return dva_err_set(e, "plate zeta must be a finite number >= 0 (got %g)", s->zeta), NULL;
+	if (s->nx < 2 || s->ny < 2)
+		return dva_err_set(e, "plate grid needs at least 2 x 2 nodes (got %zu x %zu)", s->nx, s->ny), NULL;
+	if (s->nx > 100000 || s->ny > 100000 || s->nx * s->ny > 10000000)
+		return dva_err_set(e, "plate grid too large (%zu x %zu nodes)", s->nx, s->ny), NULL;
+	if (!isfinite(s->fmax) || s->fmax < 0)
+		return dva_err_set(e, "plate fmax must be a finite number >= 0 Hz (got %g)", s->fmax), NULL;
+	if (s->max_modes == 0 && s->fmax == 0)
+		return dva_err_set(e, "plate needs a mode count or a maximum frequency"), NULL;
+	if (s->max_modes > 100000)
+		return dva_err_set(e, "plate mode count too large (%zu)", s->max_modes), NULL;
+
+	double D = s->E * s->h * s->h * s->h / (12 * (1 - s->nu * s->nu));
+	double c = M_PI * M_PI * sqrt(D / (s->rho * s->h)); /* w_mn = c (m^2/lx^2 + n^2/ly^2) */
+	/* Index bounds: with fmax, m^2/lx^2 <= wmax/c; with a count, the first K
+	 * modes have m, n <= K. */
+	size_t mmax, nmax;
+	if (s->fmax > 0) {
+		double q = 2 * M_PI * s->fmax / c;
+		double am = floor(s->lx * sqrt(q)), an = floor(s->ly * sqrt(q));
+		if (am < 1 || an < 1)
+			return dva_err_set(e, "plate has no mode below %g Hz (the first is %g Hz)", s->fmax,
+			                   c * (1 / (s->lx * s->lx) + 1 / (s->ly * s->ly)) / (2 * M_PI)),
+			       NULL;
+		if (am * an > 4e6)
+			return dva_err_set(e, "plate has too many modes below %g Hz", s->fmax), NULL;
+		mmax = (size_t)am;
+		nmax = (size_t)an;
+		if (s->max_modes) {
+			mmax = mmax < s->max_modes ? mmax : s->max_modes;
+			nmax = nmax < s->max_modes ? nmax : s->max_modes;
+		}
+	} else {
+		mmax = nmax = s->max_modes;
+	}
+	plate_mode *pm = dva_xcalloc(mmax * nmax, sizeof *pm, e);
+	if (!pm)
+		return NULL;
+	size_t np = 0;
+	double wmax = 2 * M_PI * s->fmax;
+	for (size_t a = 1; a <= mmax; a++)
+		for (size_t b = 1; b <= nmax; b++) {
+			double w = c * ((double)(a * a) / (s->lx * s->lx) + (double)(b * b) / (s->ly * s->ly));
+			if (s->fmax > 0 && w > wmax)
+				continue;
+			pm[np++] = (plate_mode){w, a, b};
+		}
+	qsort(pm, np, sizeof *pm, cmp_plate_mode);
+	size_t nm = np;
+	if (s->max_modes && nm > s->max_modes)
+		nm = s->max_modes;
+	dva_model *m = dva_model_new(s->nx * s->ny, nm, e);
+	if (!m) {
+		free(pm);
+		return NULL;
+	}
+	double M = s->rho * s->h * s->lx * s->ly / 4;
+	for (size_t j = 0; j < nm; j++) {
+		m->freq[j] = pm[j].w / (2 * M_PI);
+		m->mass[j] = M;
+		m->zeta[j] = s->zeta;
+	}
+	for (size_t iy = 0; iy < s->ny; iy++)
+		for (size_t ix = 0; ix < s->nx; ix++) {
+			size_t i = iy * s->nx + ix;
+			m->nodes[i].label = (long)i + 1;
+			m->nodes[i].x = s->lx * (double)ix / (double)(s->nx - 1);
+			m->nodes[i].y = s->ly * (double)iy / (double)(s->ny - 1);
+			for (size_t j = 0; j < nm; j++)
+				m->phi[i * nm + j] =
+				    sin_pi_ratio(pm[j].m * ix, s->nx - 1) * sin_pi_ratio(pm[j].n * iy, s->ny - 1);
+		}
+	free(pm);
+	snprintf(m->source, sizeof m->source,
+	         "plate %g x %g m, h %g m, E %g Pa, nu %g, rho %g kg/m^3, zeta %g, %zu x %zu nodes, %zu modes", s->lx,
+	         s->ly, s->h, s->E, s->nu, s->rho, s->zeta, s->nx, s->ny, nm);
+	if (dva_model_finish(m, e)) {
+		dva_model_free(m);
+		return NULL;
+	}
+	return m;
+}

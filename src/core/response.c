@@ -1,0 +1,1213 @@
+/* The coupled frequency response: the fast receptance-coupling solver (modal
+ * receptances batched over frequencies with one dgemm, then a small solve per
+ * frequency), a reusable plan for repeated evaluations, a single-frequency
+ * path, the full (J+N) reference solver of the paper's Eq. (5)-(6), and
+ * frequency grids.
+ *
+ * Conventions. Unit harmonic force at every input node (force input), or the
+ * same prescribed displacement X = 1 at every input node (motion input). An
+ * absorber at node p acts on the structure with the force -u_p / R,
+ * R = 1/(k + i w c) - 1/(w^2 m). Modes whose dynamic stiffness
+ * d_j = M_j (w_j^2 - w^2 + 2 i zeta_j w_j w) is tiny at a frequency
+ * (|d_j| <= DVA_SINGULAR_TOL M_j w_j^2, e.g. an undamped mode exactly at its
+ * frequency) are kept out of the receptance sums at that frequency and carried
+ * as explicit unknowns instead, so that no 1/0 and no cancellation of huge
+ * terms occurs. */
+#include "response.h"
+
+#include <cblas.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DVA_SINGULAR_TOL 1e-3
+#define NONE ((size_t)-1)
+#define PLAN_CACHE_BYTES ((size_t)256 << 20)
+
+/* ---------- shared pieces ---------- */
+
+int dva_excitation_check(const dva_model *m, const dva_excitation *x, dva_err *e)
+{
+	if (x->nin < 1 || x->nin > DVA_MAX_INPUTS)
+		return dva_err_set(e, "excitation needs 1 to %d input nodes (got %zu)", DVA_MAX_INPUTS, x->nin);
+	for (size_t i = 0; i < x->nin; i++) {
+		if (x->in[i] >= m->nn)
+			return dva_err_set(e, "input node index %zu is not in the model", x->in[i]);
+		for (size_t k = 0; k < i; k++)
+			if (x->in[k] == x->in[i])
+				return dva_err_set(e, "input node %ld is listed twice", m->nodes[x->in[i]].label);
+	}
+	if (x->out >= m->nn)
+		return dva_err_set(e, "output node index %zu is not in the model", x->out);
+	if (x->kind < DVA_RECEPTANCE || x->kind > DVA_TRANSMISSIBILITY)
+		return dva_err_set(e, "unknown response kind %d", (int)x->kind);
+	return 0;
+}
+
+static int check_freqs(const double *f, size_t nf, dva_err *e)
+{
+	for (size_t i = 0; i < nf; i++)
+		if (!isfinite(f[i]) || f[i] < 0)
+			return dva_err_set(e, "frequency %zu must be a finite number >= 0 Hz (got %g)", i + 1, f[i]);
+	return 0;
+}
+
+static int check_absorbers(const dva_model *m, const dva_absorber *a, size_t na, dva_err *e)
+{
+	for (size_t n = 0; n < na; n++)
+		if (a[n].on && dva_absorber_check(&a[n], m, e))
+			return -1;
+	return 0;
+}
+
+/* Index of node i in the residual set, or NONE. */
+static size_t resid_index(const dva_model *m, size_t i)
+{
+	for (size_t k = 0; k < m->nr; k++)
+		if (m->resid_node[k] == i)
+			return k;
+	return NONE;
+}
+
+/* Residual flexibility between two nodes (0 when either has none). */
+static double resid_nodes(const dva_model *m, size_t a, size_t b)
+{
+	if (!m->nr)
+		return 0;
+	size_t ka = resid_index(m, a), kb = resid_index(m, b);
+	return ka == NONE || kb == NONE ? 0 : m->resid[ka * m->nr + kb];
+}
+
+/* The modal dynamic stiffness d_j(w); *singular is set when the mode must be
+ * carried explicitly. */
+static double complex mode_d(const dva_model *m, size_t j, double w, int *singular)
+{
+	double wj = 2 * M_PI * m->freq[j];
+	double a = wj * wj - w * w, b = 2 * m->zeta[j] * wj * w;
+	if (singular)
+		*singular = a * a + b * b <= DVA_SINGULAR_TOL * DVA_SINGULAR_TOL * wj * wj * wj * wj;
+	return m->mass[j] * CMPLX(a, b);
+}
+
+static double complex absorber_R(const dva_absorber *a, double w)
+{
+	return 1 / CMPLX(a->k, w * a->c) - 1 / (w * w * a->m);
+}
+
+/* Turns the displacement response into the requested kind. */
+static int apply_kind(const dva_excitation *x, double w, double f_hz, double complex uo, double complex umean,
+                      double complex *H, dva_err *e)
+{
+	double complex r;
+	if (x->kind == DVA_TRANSMISSIBILITY) {
+		if (x->motion)
+			r = uo;
+		else {
+			if (umean == 0)
+				return dva_err_set(e, "transmissibility undefined at %g Hz: the input nodes do not move", f_hz);
+			r = uo / umean;
+		}
+	} else if (x->kind == DVA_MOBILITY)
+		r = CMPLX(0, w) * uo;
+	else if (x->kind == DVA_ACCELERANCE)
+		r = -w * w * uo;
+	else
+		r = uo;
+	if (!isfinite(creal(r)) || !isfinite(cimag(r)))
+		return dva_err_set(e, "response is not finite at %g Hz", f_hz);
+	*H = r;
+	return 0;
+}
+
+/* Gaussian elimination with partial pivoting on a small complex system
+ * (row-major n x n, one right-hand side), in place. The coupled systems here
+ * have n = N (+ inputs + explicit modes), a few to a few tens: hand-coded
+ * beats a LAPACK call's overhead at this size. */
+static int small_solve(size_t n, double complex *A, double complex *b)
+{
+	for (size_t k = 0; k < n; k++) {
+		size_t p = k;
+		double best = cabs(A[k * n + k]);
+		for (size_t i = k + 1; i < n; i++) {
+			double v = cabs(A[i * n + k]);
+			if (v > best) {
+				best = v;
+				p = i;
+			}
+		}
+		if (best == 0 || !isfinite(best))
+			return -1;
+		if (p != k) {
+			for (size_t c = k; c < n; c++) {
+				double complex t = A[k * n + c];
+				A[k * n + c] = A[p * n + c];
+				A[p * n + c] = t;
+			}
+			double complex t = b[k];
+			b[k] = b[p];
+			b[p] = t;
+		}
+		double complex inv = 1 / A[k * n + k];
+		for (size_t i = k + 1; i < n; i++) {
+			double complex l = A[i * n + k] * inv;
+			if (l == 0)
+				continue;
+			for (size_t c = k + 1; c < n; c++)
+				A[i * n + c] -= l * A[k * n + c];
+			b[i] -= l * b[k];
+		}
+	}
+	for (size_t k = n; k-- > 0;) {
+		double complex s = b[k];
+		for (size_t c = k + 1; c < n; c++)
+			s -= A[k * n + c] * b[c];
+		b[k] = s / A[k * n + k];
+	}
+	return 0;
+}
+
+/* ---------- the coupling layout ---------- */
+
+/* A point of the coupled problem: a node, or a weighted sum of nodes (the
+ * combined unit load at the inputs, the mean over the inputs). */
+typedef struct rpt {
+	const double *phi; /* J shape values */
+	double *own;       /* phi when the point owns it */
+	double *rho;       /* nr residual weights, or NULL */
+	size_t node;       /* node index, or NONE for a combination */
+} rpt;
+
+/* Points in order: excitation points (output, then for force input the
+ * combined load and, for transmissibility, the input mean; for motion input
+ * every input node), then the distinct attachment nodes. */
+typedef struct layout {
+	const dva_model *m;
+	const dva_excitation *x;
+	size_t ne;      /* excitation points */
+	size_t io, ipsi, imean;
+	size_t inpt[DVA_MAX_INPUTS]; /* motion: point of each input */
+	rpt *pt;        /* ne + na_max points */
+	size_t np;      /* points in use */
+	/* absorbers taking part: their parameters and point index */
+	size_t nab;
+	const dva_absorber **ab;
+	size_t *abpt;
+	/* per-frequency workspace */
+	double complex *A, *b, *Hf;
+	size_t *U, *Sc;
+	double complex *Rd;
+	size_t cap;   /* system size the workspace holds */
+	size_t hfcap; /* entries Hf holds */
+} layout;
+
+static void layout_free(layout *L)
+{
+	if (!L->pt)
+		return;
+	for (size_t i = 0; i < L->ne; i++) {
+		free(L->pt[i].own);
+		free(L->pt[i].rho);
+	}
+	for (size_t i = L->ne; i < L->np; i++)
+		free(L->pt[i].rho);
+	free(L->pt);
+	free(L->ab);
+	free(L->abpt);
+	free(L->A);
+	free(L->b);
+	free(L->Hf);
+	free(L->U);
+	free(L->Sc);
+	free(L->Rd);
+	memset(L, 0, sizeof *L);
+}
+
+static int node_point(const dva_model *m, rpt *p, size_t node, dva_err *e)
+{
+	p->phi = m->phi + node * m->nm;
+	p->own = NULL;
+	p->rho = NULL;
+	p->node = node;
+	if (m->nr) {
+		size_t k = resid_index(m, node);
+		if (k != NONE) {
+			p->rho = dva_xcalloc(m->nr, sizeof *p->rho, e);
+			if (!p->rho)
+				return -1;
+			p->rho[k] = 1;
+		}
+	}
+	return 0;
+}
+
+static int combo_point(const dva_model *m, rpt *p, const dva_excitation *x, double wt, dva_err *e)
+{
+	p->own = dva_xcalloc(m->nm, sizeof *p->own, e);
+	if (!p->own)
+		return -1;
+	p->phi = p->own;
+	p->node = NONE;
+	for (size_t i = 0; i < x->nin; i++)
+		for (size_t j = 0; j < m->nm; j++)
+			p->own[j] += wt * m->phi[x->in[i] * m->nm + j];
+	if (m->nr) {
+		p->rho = dva_xcalloc(m->nr, sizeof *p->rho, e);
+		if (!p->rho)
+			return -1;
+		for (size_t i = 0; i < x->nin; i++) {
+			size_t k = resid_index(m, x->in[i]);
+			if (k != NONE)
+				p->rho[k] += wt;
+		}
+	}
+	return 0;
+}
+
+/* Residual flexibility between two points. */
+static double resid_pts(const dva_model *m, const rpt *a, const rpt *b)
+{
+	if (!a->rho || !b->rho)
+		return 0;
+	double s = 0;
+	for (size_t k = 0; k < m->nr; k++)
+		if (a->rho[k] != 0)
+			for (size_t l = 0; l < m->nr; l++)
+				s += a->rho[k] * m->resid[k * m->nr + l] * b->rho[l];
+	return s;
+}
+
+/* Builds the excitation points; room for na_max attachment points. */
+static int layout_init(layout *L, const dva_model *m, const dva_excitation *x, size_t na_max, dva_err *e)
+{
+	memset(L, 0, sizeof *L);
+	L->m = m;
+	L->x = x;
+	L->io = L->ipsi = L->imean = NONE;
+	size_t ne = x->motion ? 1 + x->nin : (x->kind == DVA_TRANSMISSIBILITY ? 3 : 2);
+	L->pt = dva_xcalloc(ne + na_max, sizeof *L->pt, e);
+	if (!L->pt)
+		return -1;
+	L->ne = L->np = ne;
+	L->io = 0;
+	if (node_point(m, &L->pt[0], x->out, e))
+		return -1;
+	if (x->motion) {
+		for (size_t i = 0; i < x->nin; i++) {
+			L->inpt[i] = 1 + i;
+			if (node_point(m, &L->pt[1 + i], x->in[i], e))
+				return -1;
+		}
+	} else {
+		L->ipsi = 1;
+		if (combo_point(m, &L->pt[1], x, 1.0, e))
+			return -1;
+		if (ne == 3) {
+			L->imean = 2;
+			if (combo_point(m, &L->pt[2], x, 1.0 / (double)x->nin, e))
+				return -1;
+		}
+	}
+	return 0;
+}
+
+/* Sets the absorbers taking part and their attachment points (distinct
+ * nodes share a point), and sizes the workspace. */
+static int layout_absorbers(layout *L, const dva_absorber *a, size_t na, dva_err *e)
+{
+	for (size_t i = L->ne; i < L->np; i++) {
+		free(L->pt[i].rho);
+		L->pt[i].rho = NULL;
+	}
+	L->np = L->ne;
+	free(L->ab);
+	free(L->abpt);
+	L->ab = dva_xcalloc(na, sizeof *L->ab, e);
+	L->abpt = dva_xcalloc(na, sizeof *L->abpt, e);
+	if (!L->ab || !L->abpt)
+		return -1;
+	L->nab = 0;
+	for (size_t n = 0; n < na; n++) {
+		if (!a[n].on)
+			continue;
+		size_t p = NONE;
+		for (size_t q = L->ne; q < L->np; q++)
+			if (L->pt[q].node == a[n].node)
+				p = q;
+		if (p == NONE) {
+			p = L->np++;
+			if (node_point(L->m, &L->pt[p], a[n].node, e))
+				return -1;
+		}
+		L->ab[L->nab] = &a[n];
+		L->abpt[L->nab++] = p;
+	}
+	size_t need = L->nab + L->x->nin + 8;
+	if (need > L->cap) {
+		free(L->A);
+		free(L->b);
+		free(L->U);
+		free(L->Sc);
+		free(L->Rd);
+		L->A = dva_xcalloc(need * need, sizeof *L->A, e);
+		L->b = dva_xcalloc(need, sizeof *L->b, e);
+		L->U = dva_xcalloc(need, sizeof *L->U, e);
+		L->Sc = dva_xcalloc(need, sizeof *L->Sc, e);
+		L->Rd = dva_xcalloc(need, sizeof *L->Rd, e);
+		L->cap = 0;
+		if (!L->A || !L->b || !L->U || !L->Sc || !L->Rd)
+			return -1;
+		L->cap = need;
+	}
+	if (L->np * L->np > L->hfcap) {
+		free(L->Hf);
+		L->Hf = dva_xcalloc(L->np * L->np, sizeof *L->Hf, e);
+		L->hfcap = 0;
+		if (!L->Hf)
+			return -1;
+		L->hfcap = L->np * L->np;
+	}
+	return 0;
+}
+
+static int grow(layout *L, size_t n, dva_err *e)
+{
+	if (n <= L->cap)
+		return 0;
+	size_t c = 2 * n;
+	double complex *A = realloc(L->A, c * c * sizeof *A), *b = realloc(L->b, c * sizeof *b);
+	if (A)
+		L->A = A;
+	if (b)
+		L->b = b;
+	size_t *Sc = realloc(L->Sc, c * sizeof *Sc);
+	if (Sc)
+		L->Sc = Sc;
+	if (!A || !b || !Sc)
+		return dva_err_set(e, "out of memory");
+	L->cap = c;
+	return 0;
+}
+
+/* One frequency: given the pair receptances Hf (np x np, without the explicit
+ * modes S, with residual flexibility) solve for the unknown forces and the
+ * explicit modal coordinates, and return the output and input-mean
+ * displacements. */
+static int solve_freq(layout *L, double w, double f_hz, const double complex *Hf, const size_t *S, size_t nS,
+                      double complex *uo, double complex *umean, dva_err *e)
+{
+	const dva_model *m = L->m;
+	const dva_excitation *x = L->x;
+	size_t np = L->np, nU = 0;
+	int force = !x->motion;
+	if (w > 0)
+		for (size_t n = 0; n < L->nab; n++) {
+			L->U[nU] = L->abpt[n];
+			L->Rd[nU++] = absorber_R(L->ab[n], w);
+		}
+	if (x->motion)
+		for (size_t i = 0; i < x->nin; i++) {
+			L->U[nU] = L->inpt[i];
+			L->Rd[nU++] = 0;
+		}
+	double complex deco = 0, decm = 0;
+	size_t nSc = 0;
+	if (grow(L, nU + nS, e))
+		return -1;
+	for (size_t t = 0; t < nS; t++) {
+		size_t s = S[t];
+		int coupled = 0;
+		for (size_t u = 0; u < nU && !coupled; u++)
+			coupled = L->pt[L->U[u]].phi[s] != 0;
+		if (coupled) {
+			L->Sc[nSc++] = s;
+			continue;
+		}
+		if (!force)
+			continue; /* not excited by the input motion nor touched by an absorber */
+		double complex d = mode_d(m, s, w, NULL);
+		double po = L->pt[L->io].phi[s] * L->pt[L->ipsi].phi[s];
+		double pm = L->imean != NONE ? L->pt[L->imean].phi[s] * L->pt[L->ipsi].phi[s] : 0;
+		if (d == 0) {
+			if (po != 0 || pm != 0)
+				return dva_err_set(e, "response is infinite at %g Hz: mode %zu (%g Hz) is undamped and "
+				                      "excited at its natural frequency",
+				                   f_hz, s + 1, m->freq[s]);
+			continue;
+		}
+		deco += po / d;
+		decm += pm / d;
+	}
+	size_t n = nU + nSc;
+	double complex *A = L->A, *b = L->b;
+	for (size_t u = 0; u < nU; u++) {
+		for (size_t v = 0; v < nU; v++)
+			A[u * n + v] = Hf[L->U[u] * np + L->U[v]];
+		A[u * n + u] += L->Rd[u];
+		for (size_t t = 0; t < nSc; t++)
+			A[u * n + nU + t] = A[(nU + t) * n + u] = L->pt[L->U[u]].phi[L->Sc[t]];
+		if (force)
+			b[u] = -Hf[L->U[u] * np + L->ipsi];
+		else
+			b[u] = u >= nU - x->nin ? 1 : 0;
+	}
+	for (size_t t = 0; t < nSc; t++) {
+		for (size_t r = 0; r < nSc; r++)
+			A[(nU + t) * n + nU + r] = 0;
+		A[(nU + t) * n + nU + t] = -mode_d(m, L->Sc[t], w, NULL);
+		b[nU + t] = force ? -L->pt[L->ipsi].phi[L->Sc[t]] : 0;
+	}
+	if (n && small_solve(n, A, b))
+		return dva_err_set(e, "the coupled system is singular at %g Hz", f_hz);
+	double complex o = force ? Hf[L->io * np + L->ipsi] + deco : 0;
+	double complex mn = 0;
+	if (L->imean != NONE)
+		mn = Hf[L->imean * np + L->ipsi] + decm;
+	for (size_t u = 0; u < nU; u++) {
+		o += Hf[L->io * np + L->U[u]] * b[u];
+		if (L->imean != NONE)
+			mn += Hf[L->imean * np + L->U[u]] * b[u];
+	}
+	for (size_t t = 0; t < nSc; t++) {
+		o += L->pt[L->io].phi[L->Sc[t]] * b[nU + t];
+		if (L->imean != NONE)
+			mn += L->pt[L->imean].phi[L->Sc[t]] * b[nU + t];
+	}
+	*uo = o;
+	*umean = mn;
+	return 0;
+}
+
+/* ---------- single frequency, by direct summation ---------- */
+
+static int fast_at(layout *L, double f_hz, double complex *H, dva_err *e)
+{
+	const dva_model *m = L->m;
+	size_t J = m->nm, np = L->np;
+	double w = 2 * M_PI * f_hz;
+	double complex *g = dva_xcalloc(J, sizeof *g, e);
+	size_t *S = dva_xcalloc(J, sizeof *S, e);
+	int rc = -1;
+	if (!g || !S)
+		goto out;
+	size_t nS = 0;
+	for (size_t j = 0; j < J; j++) {
+		int sing;
+		double complex d = mode_d(m, j, w, &sing);
+		if (sing) {
+			S[nS++] = j;
+			g[j] = 0;
+		} else
+			g[j] = 1 / d;
+	}
+	double complex *Hf = L->Hf;
+	for (size_t a = 0; a < np; a++)
+		for (size_t b = a; b < np; b++) {
+			const double *pa = L->pt[a].phi, *pb = L->pt[b].phi;
+			double re = 0, im = 0;
+			for (size_t j = 0; j < J; j++) {
+				double p = pa[j] * pb[j];
+				re += p * creal(g[j]);
+				im += p * cimag(g[j]);
+			}
+			re += resid_pts(m, &L->pt[a], &L->pt[b]);
+			Hf[a * np + b] = Hf[b * np + a] = CMPLX(re, im);
+		}
+	double complex uo, um;
+	if (solve_freq(L, w, f_hz, Hf, S, nS, &uo, &um, e))
+		goto out;
+	rc = apply_kind(L->x, w, f_hz, uo, um, H, e);
+out:
+	free(g);
+	free(S);
+	return rc;
+}
+
+/* ---------- the plan: batched receptances with per-node caches ---------- */
+
+typedef struct pair_slot {
+	size_t a, b; /* a < b node indices; a == NONE marks an empty slot */
+	const double *row;
+} pair_slot;
+
+struct dva_resp_plan {
+	const dva_model *m;
+	dva_excitation x;
+	size_t nf, J;
+	double *f_hz, *w;
+	double *G;      /* 2nf x J row-major: row f is Re g_j(w_f), row nf + f is Im g_j(w_f) */
+	size_t *soff;   /* nf + 1 offsets into smode: the explicit modes of each frequency */
+	size_t *smode;
+	layout L;
+	const double **ee;  /* ne x ne: pair rows among excitation points */
+	const double **node; /* nn: per node, (ne + 1) rows of 2nf: H(node, e), then H(node, node) */
+	pair_slot *ht;
+	size_t hcap, hcount;
+	double **slab;  /* allocations the rows live in */
+	size_t nslab, slabcap;
+	size_t bytes;
+};
+
+/* One receptance row to compute: the pair of shape vectors and its residual. */
+typedef struct item {
+	const double *pa, *pb;
+	double resid;
+	double *dst;
+} item;
+
+/* Computes rows[i] = sum_j pa_j pb_j g_j(w) for all frequencies with one dgemm:
+ * (items x J) times G^T (J x 2nf). */
+static int compute_rows(dva_resp_plan *P, item *it, size_t ni, dva_err *e)
+{
+	if (!ni)
+		return 0;
+	size_t J = P->J, nf2 = 2 * P->nf;
+	double *Pm = dva_xcalloc(ni * J, sizeof *Pm, e);
+	double *out = dva_xcalloc(ni * nf2, sizeof *out, e);
+	if (!Pm || !out) {
+		free(Pm);
+		free(out);
+		return -1;
+	}
+	if (P->nslab == P->slabcap) {
+		size_t c = P->slabcap ? 2 * P->slabcap : 16;
+		double **s = realloc(P->slab, c * sizeof *s);
+		if (!s) {
+			free(Pm);
+			free(out);
+			return dva_err_set(e, "out of memory");
+		}
+		P->slab = s;
+		P->slabcap = c;
+	}
+	P->slab[P->nslab++] = out;
+	P->bytes += ni * nf2 * sizeof *out;
+	for (size_t i = 0; i < ni; i++)
+		for (size_t j = 0; j < J; j++)
+			Pm[i * J + j] = it[i].pa[j] * it[i].pb[j];
+	cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)ni, (int)nf2, (int)J, 1.0, Pm, (int)J, P->G,
+	            (int)J, 0.0, out, (int)nf2);
+	free(Pm);
+	for (size_t i = 0; i < ni; i++) {
+		double *r = out + i * nf2;
+		if (it[i].resid != 0)
+			for (size_t f = 0; f < P->nf; f++)
+				r[f] += it[i].resid;
+		it[i].dst = r;
+	}
+	return 0;
+}
+
+static size_t hash_pair(size_t a, size_t b, size_t cap)
+{
+	unsigned long long h = (unsigned long long)a * 0x9E3779B97F4A7C15ull ^ ((unsigned long long)b + 0x632BE59BD9B4E019ull);
+	h ^= h >> 29;
+	h *= 0xBF58476D1CE4E5B9ull;
+	h ^= h >> 32;
+	return (size_t)(h & (cap - 1));
+}
+
+static pair_slot *pair_find(dva_resp_plan *P, size_t a, size_t b)
+{
+	size_t i = hash_pair(a, b, P->hcap);
+	while (P->ht[i].a != NONE) {
+		if (P->ht[i].a == a && P->ht[i].b == b)
+			return &P->ht[i];
+		i = (i + 1) & (P->hcap - 1);
+	}
+	return &P->ht[i];
+}
+
+static int pair_grow(dva_resp_plan *P, size_t need, dva_err *e)
+{
+	if (2 * (P->hcount + need) < P->hcap)
+		return 0;
+	size_t cap = P->hcap ? P->hcap : 64;
+	while (2 * (P->hcount + need) >= cap)
+		cap *= 2;
+	pair_slot *old = P->ht;
+	size_t oc = P->hcap;
+	P->ht = dva_xcalloc(cap, sizeof *P->ht, e);
+	if (!P->ht) {
+		P->ht = old;
+		return -1;
+	}
+	P->hcap = cap;
+	for (size_t i = 0; i < cap; i++)
+		P->ht[i].a = NONE;
+	for (size_t i = 0; i < oc; i++)
+		if (old[i].a != NONE)
+			*pair_find(P, old[i].a, old[i].b) = old[i];
+	free(old);
+	return 0;
+}
+
+/* Drops the per-node and per-pair rows (the excitation rows stay). */
+static void plan_flush(dva_resp_plan *P)
+{
+	for (size_t i = 1; i < P->nslab; i++)
+		free(P->slab[i]);
+	P->nslab = P->nslab ? 1 : 0;
+	P->bytes = 0;
+	memset(P->node, 0, P->m->nn * sizeof *P->node);
+	for (size_t i = 0; i < P->hcap; i++)
+		P->ht[i].a = NONE;
+	P->hcount = 0;
+}
+
+void dva_resp_plan_free(dva_resp_plan *P)
+{
+	if (!P)
+		return;
+	layout_free(&P->L);
+	for (size_t i = 0; i < P->nslab; i++)
+		free(P->slab[i]);
+	free(P->slab);
+	free(P->ht);
+	free(P->node);
+	free(P->ee);
+	free(P->G);
+	free(P->soff);
+	free(P->smode);
+	free(P->f_hz);
+	free(P->w);
+	free(P);
+}
+
+dva_resp_plan *dva_resp_plan_new(const dva_model *m, const dva_excitation *x, const double *f_hz, size_t nf,
+                                 dva_err *e)
+{
+	if (dva_excitation_check(m, x, e) || check_freqs(f_hz, nf, e))
+		return NULL;
+	dva_resp_plan *P = dva_xcalloc(1, sizeof *P, e);
+	if (!P)
+		return NULL;
+	P->m = m;
+	P->x = *x;
+	P->nf = nf;
+	P->J = m->nm;
+	size_t J = m->nm;
+	P->f_hz = dva_xcalloc(nf, sizeof *P->f_hz, e);
+	P->w = dva_xcalloc(nf, sizeof *P->w, e);
+	P->G = dva_xcalloc(2 * nf * J, sizeof *P->G, e);
+	P->soff = dva_xcalloc(nf + 1, sizeof *P->soff, e);
+	P->node = dva_xcalloc(m->nn, sizeof *P->node, e);
+	if (!P->f_hz || !P->w || !P->G || !P->soff || !P->node || pair_grow(P, 1, e))
+		goto fail;
+	/* Modal receptances at every frequency; explicit modes are left out (0). */
+	size_t ns = 0, scap = 16;
+	P->smode = dva_xcalloc(scap, sizeof *P->smode, e);
+	if (!P->smode)
+		goto fail;
+	double *wj2 = dva_xcalloc(3 * J, sizeof *wj2, e);
+	if (!wj2)
+		goto fail;
+	double *cj = wj2 + J, *im = cj + J;
+	for (size_t j = 0; j < J; j++) {
+		double wj = 2 * M_PI * m->freq[j];
+		wj2[j] = wj * wj;
+		cj[j] = 2 * m->zeta[j] * wj;
+		im[j] = 1 / m->mass[j];
+	}
+	double tol2 = DVA_SINGULAR_TOL * DVA_SINGULAR_TOL;
+	for (size_t f = 0; f < nf; f++) {
+		double w = 2 * M_PI * f_hz[f], w2 = w * w;
+		P->f_hz[f] = f_hz[f];
+		P->w[f] = w;
+		P->soff[f] = ns;
+		double *re = P->G + f * J, *ie = P->G + (nf + f) * J;
+		for (size_t j = 0; j < J; j++) {
+			double a = wj2[j] - w2, b = cj[j] * w, den = a * a + b * b;
+			if (den <= tol2 * wj2[j] * wj2[j]) {
+				if (ns == scap) {
+					size_t *s = realloc(P->smode, 2 * scap * sizeof *s);
+					if (!s) {
+						free(wj2);
+						dva_err_set(e, "out of memory");
+						goto fail;
+					}
+					P->smode = s;
+					scap *= 2;
+				}
+				P->smode[ns++] = j;
+				re[j] = ie[j] = 0;
+				continue;
+			}
+			double s = im[j] / den;
+			re[j] = a * s;
+			ie[j] = -b * s;
+		}
+	}
+	P->soff[nf] = ns;
+	free(wj2);
+	if (layout_init(&P->L, m, x, 0, e))
+		goto fail;
+	/* Rows among the excitation points. */
+	size_t ne = P->L.ne;
+	P->ee = dva_xcalloc(ne * ne, sizeof *P->ee, e);
+	item *it = dva_xcalloc(ne * ne, sizeof *it, e);
+	if (!P->ee || !it) {
+		free(it);
+		goto fail;
+	}
+	size_t ni = 0;
+	for (size_t a = 0; a < ne; a++)
+		for (size_t b = a; b < ne; b++)
+			it[ni++] = (item){P->L.pt[a].phi, P->L.pt[b].phi, resid_pts(m, &P->L.pt[a], &P->L.pt[b]), NULL};
+	if (compute_rows(P, it, ni, e)) {
+		free(it);
+		goto fail;
+	}
+	ni = 0;
+	for (size_t a = 0; a < ne; a++)
+		for (size_t b = a; b < ne; b++, ni++)
+			P->ee[a * ne + b] = P->ee[b * ne + a] = it[ni].dst;
+	free(it);
+	P->bytes = 0; /* the excitation rows are never flushed */
+	return P;
+fail:
+	dva_resp_plan_free(P);
+	return NULL;
+}
+
+/* Makes sure the rows of every attachment node and every pair of them are
+ * cached, computing the missing ones in one batch. */
+static int plan_fill(dva_resp_plan *P, dva_err *e)
+{
+	layout *L = &P->L;
+	const dva_model *m = P->m;
+	size_t ne = L->ne, nf2 = 2 * P->nf;
+	for (int pass = 0; pass < 2; pass++) {
+		size_t nodes_missing = 0, pairs_missing = 0;
+		for (size_t p = ne; p < L->np; p++) {
+			if (!P->node[L->pt[p].node])
+				nodes_missing++;
+			for (size_t q = p + 1; q < L->np; q++) {
+				size_t a = L->pt[p].node, b = L->pt[q].node;
+				if (a > b) {
+					size_t t = a;
+					a = b;
+					b = t;
+				}
+				if (pair_find(P, a, b)->a == NONE)
+					pairs_missing++;
+			}
+		}
+		if (!nodes_missing && !pairs_missing)
+			return 0;
+		size_t bytes = (nodes_missing * (ne + 1) + pairs_missing) * nf2 * sizeof(double);
+		if (pass == 0 && P->bytes + bytes > PLAN_CACHE_BYTES && P->bytes > 0) {
+			plan_flush(P);
+			continue;
+		}
+		if (pair_grow(P, pairs_missing, e))
+			return -1;
+		size_t ni = nodes_missing * (ne + 1) + pairs_missing;
+		item *it = dva_xcalloc(ni, sizeof *it, e);
+		size_t *who = dva_xcalloc(2 * ni, sizeof *who, e);
+		if (!it || !who) {
+			free(it);
+			free(who);
+			return -1;
+		}
+		size_t k = 0;
+		for (size_t p = ne; p < L->np; p++) {
+			size_t a = L->pt[p].node;
+			if (P->node[a])
+				continue;
+			int dup = 0;
+			for (size_t q = ne; q < p; q++)
+				dup |= L->pt[q].node == a;
+			if (dup)
+				continue;
+			for (size_t t = 0; t <= ne; t++) {
+				const rpt *o = t < ne ? &L->pt[t] : &L->pt[p];
+				who[2 * k] = a;
+				who[2 * k + 1] = NONE;
+				it[k++] = (item){L->pt[p].phi, o->phi, resid_pts(m, &L->pt[p], o), NULL};
+			}
+		}
+		for (size_t p = ne; p < L->np; p++)
+			for (size_t q = p + 1; q < L->np; q++) {
+				size_t a = L->pt[p].node, b = L->pt[q].node;
+				if (a > b) {
+					size_t t = a;
+					a = b;
+					b = t;
+				}
+				if (pair_find(P, a, b)->a != NONE)
+					continue;
+				int dup = 0;
+				for (size_t r = nodes_missing * (ne + 1); r < k; r++)
+					dup |= who[2 * r] == a && who[2 * r + 1] == b;
+				if (dup)
+					continue;
+				who[2 * k] = a;
+				who[2 * k + 1] = b;
+				it[k++] = (item){m->phi + a * m->nm, m->phi + b * m->nm, resid_nodes(m, a, b), NULL};
+			}
+		int rc = compute_rows(P, it, k, e);
+		if (!rc) {
+			/* A node's ne + 1 rows are consecutive in the slab. */
+			for (size_t r = 0; r < k; r++) {
+				if (who[2 * r + 1] == NONE) {
+					P->node[who[2 * r]] = it[r].dst;
+					r += ne;
+				} else {
+					pair_slot *s = pair_find(P, who[2 * r], who[2 * r + 1]);
+					*s = (pair_slot){who[2 * r], who[2 * r + 1], it[r].dst};
+					P->hcount++;
+				}
+			}
+		}
+		free(it);
+		free(who);
+		return rc;
+	}
+	return 0;
+}
+
+int dva_resp_plan_eval(dva_resp_plan *P, const dva_absorber *a, size_t na, double complex *H, dva_err *e)
+{
+	const dva_model *m = P->m;
+	layout *L = &P->L;
+	if (check_absorbers(m, a, na, e))
+		return -1;
+	/* layout_absorbers needs room for the attachment points. */
+	size_t room = L->ne + na + 1 > L->np ? L->ne + na + 1 : L->np;
+	rpt *pt = realloc(L->pt, room * sizeof *pt);
+	if (!pt)
+		return dva_err_set(e, "out of memory");
+	L->pt = pt;
+	for (size_t i = L->np; i < room; i++)
+		memset(&L->pt[i], 0, sizeof L->pt[i]);
+	if (layout_absorbers(L, a, na, e) || plan_fill(P, e))
+		return -1;
+	size_t np = L->np, ne = L->ne, nf = P->nf;
+	const double **src = dva_xcalloc(np * np, sizeof *src, e);
+	if (!src)
+		return -1;
+	for (size_t p = 0; p < np; p++)
+		for (size_t q = 0; q < np; q++) {
+			const double *r;
+			if (p < ne && q < ne)
+				r = P->ee[p * ne + q];
+			else if (p < ne || q < ne) {
+				size_t t = p < ne ? p : q, u = p < ne ? q : p;
+				r = P->node[L->pt[u].node] + t * 2 * nf;
+			} else if (L->pt[p].node == L->pt[q].node)
+				r = P->node[L->pt[p].node] + ne * 2 * nf;
+			else {
+				size_t x = L->pt[p].node, y = L->pt[q].node;
+				r = pair_find(P, x < y ? x : y, x < y ? y : x)->row;
+			}
+			src[p * np + q] = r;
+		}
+	int rc = 0;
+	double complex *Hf = L->Hf;
+	for (size_t f = 0; f < nf && !rc; f++) {
+		for (size_t k = 0; k < np * np; k++)
+			Hf[k] = CMPLX(src[k][f], src[k][nf + f]);
+		double complex uo, um;
+		rc = solve_freq(L, P->w[f], P->f_hz[f], Hf, P->smode + P->soff[f], P->soff[f + 1] - P->soff[f], &uo, &um,
+		                e);
+		if (!rc)
+			rc = apply_kind(&P->x, P->w[f], P->f_hz[f], uo, um, &H[f], e);
+	}
+	free(src);
+	return rc;
+}
+
+int dva_resp_plan_eval_at(dva_resp_plan *P, const dva_absorber *a, size_t na, double f_hz, double complex *H,
+                          dva_err *e)
+{
+	return dva_response_at(P->m, a, na, &P->x, DVA_SOLVER_FAST, f_hz, H, e);
+}
+
+/* ---------- the full (J+N) system, the paper's Eq. (5)-(6) ---------- */
+
+/* Unknowns: the modal coordinates q of the modes in the system, the absorber
+ * displacements z (Eq. 5-6); with residual flexibility the residual
+ * displacements r at the absorbers; with motion input the input forces F. */
+static int full_at(const dva_model *m, const dva_absorber *const *ab, size_t N, const dva_excitation *x, double f_hz,
+                   size_t *modes, double complex *A, double complex *B, lapack_int *ipiv, double complex *AF,
+                   double complex *X, double *rs, double *cs, double complex *H, dva_err *e)
+{
+	double w = 2 * M_PI * f_hz;
+	size_t J = m->nm, nin = x->nin;
+	int force = !x->motion, res = m->nr > 0;
+	/* Modes that touch no absorber (and, for motion, no input) and are exactly
+	 * singular would make the matrix singular: they act only directly. */
+	size_t Jc = 0;
+	for (size_t j = 0; j < J; j++) {
+		double complex d = mode_d(m, j, w, NULL);
+		int touch = 0;
+		for (size_t n = 0; n < N && !touch; n++)
+			touch = dva_model_phi(m, ab[n]->node, j) != 0;
+		for (size_t i = 0; i < nin && !touch && !force; i++)
+			touch = dva_model_phi(m, x->in[i], j) != 0;
+		if (touch || d != 0) {
+			modes[Jc++] = j;
+			continue;
+		}
+		if (!force)
+			continue;
+		double ps = 0, pm = 0;
+		for (size_t i = 0; i < nin; i++)
+			ps += dva_model_phi(m, x->in[i], j);
+		for (size_t i = 0; i < nin; i++)
+			pm += dva_model_phi(m, x->in[i], j) / (double)nin;
+		if (ps * dva_model_phi(m, x->out, j) != 0 || (x->kind == DVA_TRANSMISSIBILITY && ps * pm != 0))
+			return dva_err_set(e, "response is infinite at %g Hz: mode %zu (%g Hz) is undamped and excited at its "
+			                      "natural frequency",
+			                   f_hz, j + 1, m->freq[j]);
+	}
+	/* Without residual flexibility: the paper's unknowns (q, z). With it, the
+	 * absorber forces f join them, since the displacement at a node then
+	 * depends on the forces there: u_p = Phi_p q + sum Rr_pb f_b (+ inputs). */
+	size_t iz = Jc, ir = Jc + N, iF = Jc + N + (res ? N : 0), n = iF + (force ? 0 : nin);
+	memset(A, 0, n * n * sizeof *A);
+	memset(B, 0, n * sizeof *B);
+#define AT(r, c) A[(r) + (c) * n]
+	double complex *kap = B + n; /* N values of k + i w c after the rhs */
+	for (size_t a = 0; a < N; a++)
+		kap[a] = CMPLX(ab[a]->k, w * ab[a]->c);
+	for (size_t r = 0; r < Jc; r++) {
+		size_t j = modes[r];
+		AT(r, r) += mode_d(m, j, w, NULL);
+		for (size_t a = 0; a < N; a++) {
+			double pj = dva_model_phi(m, ab[a]->node, j);
+			if (pj == 0)
+				continue;
+			if (res) {
+				AT(r, ir + a) = -pj;
+				continue;
+			}
+			/* Eq. (6): K_d + sum k_n Phi_n Phi_n^T, and -k_n Phi_n coupling (with c likewise) */
+			for (size_t c = 0; c < Jc; c++)
+				AT(r, c) += kap[a] * pj * dva_model_phi(m, ab[a]->node, modes[c]);
+			AT(r, iz + a) -= kap[a] * pj;
+		}
+		for (size_t i = 0; i < nin; i++) {
+			if (force)
+				B[r] += dva_model_phi(m, x->in[i], j);
+			else
+				AT(r, iF + i) = -dva_model_phi(m, x->in[i], j);
+		}
+	}
+	for (size_t a = 0; a < N; a++) {
+		if (res) {
+			/* absorber mass: -w^2 m z = -f */
+			AT(iz + a, iz + a) = -w * w * ab[a]->m;
+			AT(iz + a, ir + a) = 1;
+			continue;
+		}
+		for (size_t c = 0; c < Jc; c++)
+			AT(iz + a, c) = -kap[a] * dva_model_phi(m, ab[a]->node, modes[c]);
+		AT(iz + a, iz + a) = kap[a] - w * w * ab[a]->m;
+	}
+	if (res)
+		for (size_t a = 0; a < N; a++) {
+			/* spring and damper: f / kappa = z - u_p */
+			size_t p = ab[a]->node;
+			for (size_t c = 0; c < Jc; c++)
+				AT(ir + a, c) = dva_model_phi(m, p, modes[c]);
+			for (size_t b = 0; b < N; b++)
+				AT(ir + a, ir + b) = resid_nodes(m, p, ab[b]->node);
+			AT(ir + a, ir + a) += 1 / kap[a];
+			AT(ir + a, iz + a) = -1;
+			for (size_t i = 0; i < nin; i++) {
+				double rr = resid_nodes(m, p, x->in[i]);
+				if (force)
+					B[ir + a] -= rr;
+				else
+					AT(ir + a, iF + i) = rr;
+			}
+		}
+	if (!force)
+		for (size_t i = 0; i < nin; i++) {
+			/* prescribed motion: u_i = 1 */
+			size_t p = x->in[i];
+			for (size_t c = 0; c < Jc; c++)
+				AT(iF + i, c) = dva_model_phi(m, p, modes[c]);
+			if (res)
+				for (size_t b = 0; b < N; b++)
+					AT(iF + i, ir + b) = resid_nodes(m, p, ab[b]->node);
+			for (size_t k = 0; k < nin; k++)
+				AT(iF + i, iF + k) = resid_nodes(m, p, x->in[k]);
+			B[iF + i] = 1;
+		}
+#undef AT
+	if (n) {
+		/* The rows mix modal stiffnesses (M w^2), absorber stiffnesses and
+		 * unit constraints: equilibrate and refine (zgesvx), or partial
+		 * pivoting alone loses digits. */
+		char equed = 'N';
+		double rcond, ferr, berr, rpiv;
+		lapack_int info = LAPACKE_zgesvx(LAPACK_COL_MAJOR, 'E', 'N', (lapack_int)n, 1, A, (lapack_int)n, AF,
+		                                 (lapack_int)n, ipiv, &equed, rs, cs, B, (lapack_int)n, X, (lapack_int)n,
+		                                 &rcond, &ferr, &berr, &rpiv);
+		if (info != 0 && info != (lapack_int)n + 1)
+			return dva_err_set(e, "the coupled system is singular at %g Hz", f_hz);
+		memcpy(B, X, n * sizeof *B);
+	}
+	/* Displacements from the solution: u(p) = Phi_p q + residual terms. */
+	const double complex *fa = B + ir; /* the absorber forces, with residual flexibility */
+	double complex uo = 0, um = 0;
+	for (int which = 0; which < 2; which++) {
+		size_t np = which ? (x->kind == DVA_TRANSMISSIBILITY && force ? nin : 0) : 1;
+		for (size_t t = 0; t < np; t++) {
+			size_t p = which ? x->in[t] : x->out;
+			double complex u = 0;
+			for (size_t c = 0; c < Jc; c++)
+				u += dva_model_phi(m, p, modes[c]) * B[c];
+			for (size_t a = 0; a < N && res; a++)
+				u += resid_nodes(m, p, ab[a]->node) * fa[a];
+			for (size_t i = 0; i < nin; i++)
+				u += resid_nodes(m, p, x->in[i]) * (force ? 1 : B[iF + i]);
+			if (which)
+				um += u / (double)nin;
+			else
+				uo = u;
+		}
+	}
+	return apply_kind(x, w, f_hz, uo, um, H, e);
+}
+
+static int full_response(const dva_model *m, const dva_absorber *a, size_t na, const dva_excitation *x,
+                         const double *f_hz, size_t nf, double complex *H, dva_err *e)
+{
+	size_t N = 0;
+	const dva_absorber **ab = dva_xcalloc(na, sizeof *ab, e);
+	if (!ab)
+		return -1;
+	for (size_t n = 0; n < na; n++)
+		if (a[n].on)
+			ab[N++] = &a[n];
+	size_t n = m->nm + 2 * N + x->nin;
+	size_t *modes = dva_xcalloc(m->nm, sizeof *modes, e);
+	double complex *A = dva_xcalloc(n * n, sizeof *A, e);
+	double complex *B = dva_xcalloc(n + N, sizeof *B, e);
+	lapack_int *ipiv = dva_xcalloc(n, sizeof *ipiv, e);
+	double complex *AF = dva_xcalloc(n * n, sizeof *AF, e), *X = dva_xcalloc(n, sizeof *X, e);
+	double *rs = dva_xcalloc(2 * n, sizeof *rs, e);
+	int rc = -1;
+	if (modes && A && B && ipiv && AF && X && rs) {
+		rc = 0;
+		for (size_t f = 0; f < nf && !rc; f++)
+			rc = full_at(m, ab, N, x, f_hz[f], modes, A, B, ipiv, AF, X, rs, rs + n, &H[f], e);
+	}
+	free(AF);
+	free(X);
+	free(rs);
+	free(ab);
+	free(modes);
+	free(A);
+	free(B);
+	free(ipiv);
+	return rc;
+}
+
+/* ---------- public entry points ---------- */
+
+int dva_response(const dva_model *m, const dva_absorber *a, size_t na, const dva_excitation *x, dva_solver solver,
+                 const double *f_hz, size_t nf, double complex *H, dva_err *e)
+{
+	if (dva_excitation_check(m, x, e) || check_freqs(f_hz, nf, e) || check_absorbers(m, a, na, e))
+		return -1;
+	if (nf == 0)
+		return 0;
+	if (solver == DVA_SOLVER_FULL)
+		return full_response(m, a, na, x, f_hz, nf, H, e);
+	if (nf == 1)
+		return dva_response_at(m, a, na, x, solver, f_hz[0], H, e);
+	dva_resp_plan *P = dva_resp_plan_new(m, x, f_hz, nf, e);
+	if (!P)
+		return -1;
+	int rc = dva_resp_plan_eval(P, a, na, H, e);
+	dva_resp_plan_free(P);
+	return rc;
+}
+
+int dva_response_at(const dva_model *m, const dva_absorber *a, size_t na, const dva_excitation *x, dva_solver solver,
+                    double f_hz, double complex *H, dva_err *e)
+{
+	if (dva_excitation_check(m, x, e) || check_freqs(&f_hz, 1, e) || check_absorbers(m, a, na, e))
+		return -1;
+	if (solver == DVA_SOLVER_FULL)
+		return full_response(m, a, na, x, &f_hz, 1, H, e);
+	layout L;
+	int rc = -1;
+	if (!layout_init(&L, m, x, na, e) && !layout_absorbers(&L, a, na, e))
+		rc = fast_at(&L, f_hz, H, e);
+	layout_free(&L);
+	return rc;
+}
+
+/* ---------- frequency grids ---------- */
+
+#define DVA_GRID_MAX 10000000
+
+int dva_grid_make(const dva_grid *g, double **f, size_t *nf, dva_err *e)
+{
+	*f = NULL;
+	*nf = 0;
+	if (!isfinite(g->fmin) || !isfinite(g->fmax) || g->fmin < 0)
+		return dva_err_set(e, "grid limits must be finite numbers >= 0 Hz (got %g to %g)", g->fmin, g->fmax);
+	if (g->fmax < g->fmin)
+		return dva_err_set(e, "grid upper limit %g Hz is below the lower %g Hz", g->fmax, g->fmin);
+	size_t n;
+	double ppd = 0;
+	if (g->log) {
+		if (g->fmin <= 0)
+			return dva_err_set(e, "a logarithmic grid needs a lower limit > 0 Hz (got %g)", g->fmin);
+		if (g->points) {
+			n = g->points;
+		} else {
+			if (!isfinite(g->step) || g->step <= 0)
+				return dva_err_set(e, "a logarithmic grid needs points, or points per decade > 0 (got %g)", g->step);
+			ppd = g->step;
+			double nd = log10(g->fmax / g->fmin) * ppd;
+			if (nd > DVA_GRID_MAX)
+				return dva_err_set(e, "grid too large (more than %d points)", DVA_GRID_MAX);
+			n = (size_t)floor(nd + 1e-9) + 1;
+		}
+	} else if (g->points) {
+		n = g->points;
+	} else {
+		if (!isfinite(g->step) || g->step <= 0)
+			return dva_err_set(e, "grid step must be a finite number > 0 Hz (got %g)", g->step);
+		double nd = (g->fmax - g->fmin) / g->step;
+		if (nd > DVA_GRID_MAX)
+			return dva_err_set(e, "grid too large (more than %d points)", DVA_GRID_MAX);
+		n = (size_t)floor(nd + 1e-9) + 1;
+	}
+	if (n > DVA_GRID_MAX)
+		return dva_err_set(e, "grid too large (%zu points, at most %d)", n, DVA_GRID_MAX);
+	if (n < 2 && g->fmax > g->fmin)
+		return dva_err_set(e, "grid needs at least 2 points between %g and %g Hz", g->fmin, g->fmax);
+	if (g->fmax == g->fmin)
+		n = 1;
+	double *v = dva_xcalloc(n, sizeof *v, e);
+	if (!v)
+		return -1;
+	for (size_t i = 0; i < n; i++) {
+		if (n == 1)
+			v[i] = g->fmin;
+		else if (g->log && ppd > 0)
+			v[i] = g->fmin * pow(10, (double)i / ppd);
+		else if (g->log)
+			v[i] = g->fmin * pow(g->fmax / g->fmin, (double)i / (double)(n - 1));
+		else if (g->points)
+			v[i] = g->fmin + (g->fmax - g->fmin) * (double)i / (double)(n - 1);
+		else
+			v[i] = g->fmin + g->step * (double)i;
+	}
+	if (n > 1 && (g->points || g->log) && !(g->log && ppd > 0))
+		v[n - 1] = g->fmax; /* exact end point, free of rounding */
+	if (v[n - 1] > g->fmax)
+		v[n - 1] = g->fmax;
+	*f = v;
+	*nf = n;
+	return 0;
+}
