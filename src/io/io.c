@@ -24,6 +24,7 @@ void dva_load_opts_init(dva_load_opts *o)
 	memset(o, 0, sizeof *o);
 	o->dof = 'z';
 	o->length_unit = 1.0;
+	o->mass_unit = 1.0;
 }
 
 const dva_format *dva_io_format_by_name(const char *name)
@@ -156,7 +157,11 @@ dva_model *dva_io_load_model(const char *path, const char *path2, const dva_load
 		dva_err_set(e, "bad mode range %ld..%ld", o->mode_lo, o->mode_hi);
 		return NULL;
 	}
-	const dva_format *f = pick(path, o->format, 0, e);
+	/* a CalculiX .dat (eigenvalue table) given first: the other file decides */
+	const char *which = path;
+	if (!o->format && path2 && !strcasecmp(extension(path), ".dat"))
+		which = path2;
+	const dva_format *f = pick(which, o->format, 0, e);
 	if (!f)
 		return NULL;
 	if (!f->load) {

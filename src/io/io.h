@@ -15,6 +15,7 @@ typedef struct dva_load_opts {
 	char dof;            /* 'z' (default), 'x', 'y' */
 	int dof_given;       /* the user chose dof (a file holding one DOF must then match) */
 	double length_unit;  /* factor to metres for coordinates when the file has none (1, or 1e-3 for mm) */
+	double mass_unit;    /* factor to kg for the modal masses of solver files (1, or 1e3 for mm-tonne-s models) */
 	long mode_lo, mode_hi;   /* 1-based inclusive mode range, 0: all (the k-th mode in the file) */
 	const long *nodes;   /* node subset by label (nnodes of them), NULL: all nodes */
 	size_t nnodes;
@@ -22,7 +23,8 @@ typedef struct dva_load_opts {
 	 * node that carries the unit load in each case, in order (frd, pch) */
 	const long *load_nodes;
 	size_t nload_nodes;
-	/* notes and warnings that do not stop the load (may be NULL) */
+	/* notes and warnings that do not stop the load (may be NULL); called
+	 * with progress_data */
 	void (*warn)(void *data, const char *msg);
 	/* progress on long loads, frac in [0,1]; may be NULL */
 	void (*progress)(void *data, double frac);

@@ -42,6 +42,10 @@ dva_model *dva_pch_load(const char *path, const char *path2, const dva_load_opts
 int dva_pch_write(FILE *f, const dva_model *m, dva_err *e);
 int dva_pch_sniff(const char *head, size_t n);
 
+/* The static load cases of a CalculiX .frd as a flexibility matrix over
+ * o->load_nodes (case k: unit load at load_nodes[k]); *G is n x n, malloc'd. */
+int dva_frd_static_flex(const char *path, const dva_load_opts *o, double **G, dva_err *e);
+
 const dva_format *dva_io_format_by_name(const char *name);
 const dva_format *dva_io_format_by_ext(const char *path);
 
