@@ -22,21 +22,28 @@ typedef struct dva_token {
 	int line, col;    /* 1-based */
 } dva_token;
 
+struct dva_script;
+
 /* One command: its tokens and where it stands. */
 typedef struct dva_cmdline {
 	dva_token *tok;
 	size_t ntok;
-	const char *file;   /* "<stdin>", "-c", a file name */
-	int line;           /* line of the first token */
-	char *src;          /* the whole source line(s) it came from, for the caret */
-	int src_line;       /* line number of src's first line */
-	char *text;         /* the command text itself, for the journal and echo */
+	const char *file;                 /* "<stdin>", "-c", a file name */
+	int line;                         /* line of the first token */
+	const struct dva_script *script;  /* the text it came from, for the caret line */
+	char *text;                       /* the command re-written canonically (journal, echo) */
 } dva_cmdline;
 
 typedef struct dva_script {
 	dva_cmdline *cmd;
 	size_t ncmd;
+	char *src;        /* a copy of the whole text */
+	int first_line;   /* line number of src's first line */
+	char *file;       /* a copy of the file name */
 } dva_script;
+
+/* The text of a source line (without its newline) and its length; NULL when out of range. */
+const char *dva_script_line(const dva_script *s, int line, size_t *len);
 
 /* Splits text into commands (newline or ';'; '\' continues; '#' comments).
  * On a lexical error returns -1 and fills e with "FILE:LINE:COL: message",

@@ -40,6 +40,8 @@ typedef struct dva_frontend {
 	void (*progress)(struct dva_frontend *fe, const char *what, double frac);
 	/* a pause in a teaching script: the TUI waits for a key, batch does nothing */
 	void (*pause)(struct dva_frontend *fe, const char *text);
+	/* after a successful command flagged CMD_DESIGN: the design or model changed */
+	void (*changed)(struct dva_frontend *fe, dva_session *s);
 	void *data;
 } dva_frontend;
 
@@ -89,8 +91,9 @@ struct dva_session {
 	dva_frontend *fe;
 	volatile sig_atomic_t *interrupt;
 
-	/* where the current command comes from, for messages */
-	const char *cur_file;
+	/* runner state */
+	int depth;                    /* nesting of `source` */
+	int quit;                     /* set by `quit` */
 };
 
 dva_session *dva_session_new(dva_frontend *fe);
@@ -108,6 +111,11 @@ int dva_interrupted(const dva_session *s);
 void dva_session_set_model(dva_session *s, dva_model *m, const char *cmd);
 /* Appends a command that modified the model (modes keep, modes damping). */
 void dva_session_model_cmd(dva_session *s, const char *cmd);
+/* Replaces the model by a modified version of it (same nodes): keeps
+ * absorbers and excitation. */
+void dva_session_replace_model(dva_session *s, dva_model *m);
+/* Replaces the loaded signal (the session takes ownership; NULL clears). */
+void dva_session_set_signal(dva_session *s, dva_signal *g);
 
 /* Fails with a message unless a model is loaded. */
 int dva_need_model(dva_ctx *c);
@@ -116,6 +124,8 @@ int dva_need_model(dva_ctx *c);
 int dva_session_excitation(const dva_session *s, dva_excitation *x, dva_err *e);
 /* The frequency grid (allocated); the default grid spans the model's modes. */
 int dva_session_freqs(const dva_session *s, double **f, size_t *nf, dva_err *e);
+/* The grid used when none is set: 0.5 f_min to max(1.2 f_max, 2 f_min), 2000 points. */
+void dva_session_default_grid(const dva_session *s, dva_grid *g);
 /* The band [lo, hi] in Hz: the set band or the whole grid. */
 void dva_session_band(const dva_session *s, const double *f, size_t nf, double *lo, double *hi);
 /* Response without (bare) and with the active absorbers over the grid. Any
@@ -152,6 +162,12 @@ typedef struct dva_run_opts {
 int dva_run_text(dva_session *s, const char *text, const char *file, const dva_run_opts *o);
 /* Runs a file. */
 int dva_run_file(dva_session *s, const char *path, const dva_run_opts *o);
+
+/* Runs a script from inside a command (source): nested, no journal. The
+ * whole script is one transaction of the calling command. */
+int dva_session_source(dva_session *s, const char *path, dva_err *e);
+/* "receptance", "mobility", ... */
+const char *dva_kind_name(dva_resp_kind k);
 
 /* Formats the session as a replayable script (save session). Returns malloc'd text. */
 char *dva_session_script(const dva_session *s);

@@ -1,0 +1,197 @@
+/* Excitation and response commands: input and output nodes, the response
+ * kind, the frequency grid and the band that reports and objectives use. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cmdutil.h"
+
+/* input node ID[,ID...] [force|motion] */
+static int exec_input(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	const dva_argval *v = dva_arg(c, "node");
+	if (v->nlist > DVA_MAX_INPUTS)
+		return dva_fail(c, "node", "at most %d input nodes", DVA_MAX_INPUTS);
+	long labels[DVA_MAX_INPUTS];
+	for (size_t i = 0; i < v->nlist; i++) {
+		size_t k;
+		if (dva_label_node(c, "node", v->list[i], &k))
+			return -1;
+		labels[i] = (long)v->list[i];
+		for (size_t q = 0; q < i; q++)
+			if (labels[q] == labels[i])
+				return dva_fail(c, "node", "node %ld is listed twice", labels[i]);
+	}
+	memcpy(c->s->in_label, labels, v->nlist * sizeof labels[0]);
+	c->s->nin = v->nlist;
+	c->s->motion = dva_has(c, "motion");
+	return 0;
+}
+
+static const dva_argspec input_args[] = {
+	{.key = "node", .type = ARG_LABELS, .flags = ARG_REQUIRED, .meta = "ID[,ID...]"},
+	{.key = "force", .type = ARG_FLAG, .group = "how"},
+	{.key = "motion", .type = ARG_FLAG, .group = "how"},
+	{0},
+};
+
+const dva_cmd_entry cmd_input_entry = {
+	.name = "input",
+	.summary = "where the structure is excited: force or prescribed motion",
+	.help = "force (default): a unit harmonic force at each input node.\n"
+	        "motion: the input nodes move together with a prescribed harmonic motion (the air\n"
+	        "springs of the paper); the response is then relative to that motion.\n"
+	        "Default input when none is set: the antinode of mode 1.",
+	.args = input_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_input,
+};
+
+/* output node ID */
+static int exec_output(dva_ctx *c)
+{
+	size_t k;
+	if (dva_arg_node(c, "node", &k))
+		return -1;
+	if (dva_arg(c, "node")->nlist != 1)
+		return dva_fail(c, "node", "one output node");
+	c->s->out_label = c->s->model->nodes[k].label;
+	c->s->has_out = 1;
+	return 0;
+}
+
+static const dva_argspec output_args[] = {
+	{.key = "node", .type = ARG_LABELS, .flags = ARG_REQUIRED, .meta = "ID"},
+	{0},
+};
+
+const dva_cmd_entry cmd_output_entry = {
+	.name = "output",
+	.summary = "the node whose response is computed",
+	.help = "Default output when none is set: the antinode of mode 1.",
+	.args = output_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_output,
+};
+
+/* response KIND */
+static int exec_response(dva_ctx *c)
+{
+	const char *k = dva_str(c, "kind", "receptance");
+	static const struct {
+		const char *name;
+		dva_resp_kind kind;
+	} kinds[] = {{"receptance", DVA_RECEPTANCE},
+	             {"mobility", DVA_MOBILITY},
+	             {"accelerance", DVA_ACCELERANCE},
+	             {"transmissibility", DVA_TRANSMISSIBILITY}};
+	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+		if (!strcmp(k, kinds[i].name))
+			c->s->kind = kinds[i].kind;
+	return 0;
+}
+
+static const dva_argspec response_args[] = {
+	{.key = "kind", .type = ARG_CHOICE,
+	 .choices = "receptance|mobility|accelerance|transmissibility",
+	 .flags = ARG_POSITIONAL | ARG_REQUIRED},
+	{0},
+};
+
+const dva_cmd_entry cmd_response_entry = {
+	.name = "response",
+	.summary = "the response kind: receptance, mobility, accelerance, transmissibility",
+	.help = "receptance m/N, mobility m/(N s), accelerance m/(N s^2): output over input force.\n"
+	        "transmissibility: output acceleration over input acceleration; with force input\n"
+	        "H_oi / H_ii (H_ii the mean response of the input nodes under the same forces), with\n"
+	        "motion input the ratio under the prescribed motion.",
+	.args = response_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_response,
+};
+
+/* freq FMIN FMAX [step DF | points N] [log] */
+static int exec_freq(dva_ctx *c)
+{
+	dva_grid g = {0};
+	g.fmin = dva_num(c, "fmin", 0);
+	g.fmax = dva_num(c, "fmax", 0);
+	g.log = dva_has(c, "log");
+	if (!(g.fmax > g.fmin))
+		return dva_fail(c, "fmax", "FMAX must be above FMIN");
+	if (g.log && !(g.fmin > 0))
+		return dva_fail(c, "fmin", "a logarithmic grid needs FMIN > 0");
+	if (dva_has(c, "step")) {
+		if (g.log)
+			return dva_fail(c, "step", "a logarithmic grid takes points, not step");
+		g.step = dva_num(c, "step", 0);
+		double n = floor((g.fmax - g.fmin) / g.step + 1e-9) + 1;
+		if (n > 1e7)
+			return dva_fail(c, "step", "that makes %.0f frequencies (at most 10000000)", n);
+		if (n < 2)
+			return dva_fail(c, "step", "the step is larger than the range");
+	} else {
+		g.points = (size_t)dva_num(c, "points", 2000);
+	}
+	double *f;
+	size_t nf;
+	if (dva_grid_make(&g, &f, &nf, c->e))
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	free(f);
+	c->s->grid = g;
+	return 0;
+}
+
+static const dva_argspec freq_args[] = {
+	{.key = "fmin", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY,
+	 .flags = ARG_POSITIONAL | ARG_REQUIRED, .meta = "FMIN"},
+	{.key = "fmax", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY,
+	 .flags = ARG_POSITIONAL | ARG_REQUIRED | ARG_EXCL_LO, .meta = "FMAX"},
+	{.key = "step", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY,
+	 .flags = ARG_EXCL_LO, .group = "spacing", .meta = "DF"},
+	{.key = "points", .type = ARG_INT, .lo = 2, .hi = 1e7, .group = "spacing", .meta = "N"},
+	{.key = "log", .type = ARG_FLAG},
+	{0},
+};
+
+const dva_cmd_entry cmd_freq_entry = {
+	.name = "freq",
+	.summary = "the frequency grid",
+	.help = "Linear from FMIN to FMAX in steps of DF, or N points (default 2000) including both\n"
+	        "ends; 'log' spaces N points logarithmically. Without a grid dva uses 2000 points\n"
+	        "from half the lowest mode to max(1.2 x highest mode, 2 x lowest mode).",
+	.args = freq_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_freq,
+};
+
+/* band FLO FHI */
+static int exec_band(dva_ctx *c)
+{
+	double lo = dva_num(c, "flo", 0), hi = dva_num(c, "fhi", 0);
+	if (!(hi > lo))
+		return dva_fail(c, "fhi", "FHI must be above FLO");
+	c->s->band_lo = lo;
+	c->s->band_hi = hi;
+	return 0;
+}
+
+static const dva_argspec band_args[] = {
+	{.key = "flo", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY,
+	 .flags = ARG_POSITIONAL | ARG_REQUIRED, .meta = "FLO"},
+	{.key = "fhi", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY,
+	 .flags = ARG_POSITIONAL | ARG_REQUIRED | ARG_EXCL_LO, .meta = "FHI"},
+	{0},
+};
+
+const dva_cmd_entry cmd_band_entry = {
+	.name = "band",
+	.summary = "the band that solve, peaks and the optimiser look at",
+	.help = "band FLO FHI: the frequency band (Hz) of reports and objectives; the whole grid\n"
+	        "when no band is set.",
+	.args = band_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_band,
+};

@@ -1,0 +1,489 @@
+/* Model commands: the built-in models (sdof, plate), the summary, the modes
+ * table and its truncation and damping overrides, node and antinode queries. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmdutil.h"
+
+/* model sdof freq F mass M [zeta Z] */
+static int exec_sdof(dva_ctx *c)
+{
+	dva_err *e = c->e;
+	double f = dva_num(c, "freq", 0), m = dva_num(c, "mass", 0), z = dva_num(c, "zeta", 0);
+	dva_model *mod = dva_model_sdof(f, m, z, e);
+	if (!mod)
+		return dva_fail(c, NULL, "%s", e->msg);
+	snprintf(mod->source, sizeof mod->source, "sdof %.6g Hz, %.6g kg, zeta %.4g", f, m, z);
+	dva_session_set_model(c->s, mod, c->cl->text);
+	dva_out(c->s, "model: one mode at %.6g Hz, modal mass %.6g kg, zeta %.4g (node 1)\n", f, m,
+	        z);
+	return 0;
+}
+
+static const dva_argspec sdof_args[] = {
+	{.key = "freq", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY,
+	 .flags = ARG_REQUIRED | ARG_EXCL_LO, .meta = "HZ"},
+	{.key = "mass", .type = ARG_NUM, .dim = "kg", .lo = 0, .hi = INFINITY,
+	 .flags = ARG_REQUIRED | ARG_EXCL_LO, .meta = "KG"},
+	{.key = "zeta", .type = ARG_NUM, .dim = "", .lo = 0, .hi = 10, .meta = "Z"},
+	{0},
+};
+
+const dva_cmd_entry cmd_model_sdof_entry = {
+	.name = "model sdof",
+	.summary = "a one-mode model: one node (label 1), phi = 1",
+	.help = "The primary structure of the textbook: one mode of frequency HZ and modal mass KG\n"
+	        "(so stiffness (2 pi HZ)^2 KG), viscous damping ratio Z (default 0), at node 1.\n"
+	        "Example: model sdof freq 10Hz mass 100kg zeta 2%",
+	.args = sdof_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_sdof,
+};
+
+/* model plate ... */
+static int exec_plate(dva_ctx *c)
+{
+	dva_plate_spec p = {
+		.lx = dva_num(c, "lx", 0),
+		.ly = dva_num(c, "ly", 0),
+		.h = dva_num(c, "thickness", 0),
+		.E = dva_num(c, "E", 70e9),
+		.nu = dva_num(c, "nu", 0.33),
+		.rho = dva_num(c, "rho", 2700),
+		.zeta = dva_num(c, "zeta", 0.01),
+		.nx = (size_t)dva_num(c, "nx", 11),
+		.ny = (size_t)dva_num(c, "ny", 11),
+		.max_modes = (size_t)dva_num(c, "modes", dva_has(c, "fmax") ? 0 : 20),
+		.fmax = dva_num(c, "fmax", 0),
+	};
+	dva_model *m = dva_model_plate(&p, c->e);
+	if (!m)
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	snprintf(m->source, sizeof m->source,
+	         "plate %.6g x %.6g m, %.6g m thick (E %.4g Pa, nu %.4g, rho %.6g kg/m^3)", p.lx, p.ly,
+	         p.h, p.E, p.nu, p.rho);
+	dva_session_set_model(c->s, m, c->cl->text);
+	char r[64];
+	dva_fmt_modes(m, r, sizeof r);
+	dva_out(c->s, "model: simply supported plate, %zu nodes, %zu modes (%s)\n", m->nn, m->nm, r);
+	return 0;
+}
+
+static const dva_argspec plate_args[] = {
+	{.key = "lx", .type = ARG_NUM, .dim = "m", .lo = 0, .hi = 1e6,
+	 .flags = ARG_REQUIRED | ARG_EXCL_LO, .meta = "M"},
+	{.key = "ly", .type = ARG_NUM, .dim = "m", .lo = 0, .hi = 1e6,
+	 .flags = ARG_REQUIRED | ARG_EXCL_LO, .meta = "M"},
+	{.key = "thickness", .type = ARG_NUM, .dim = "m", .lo = 0, .hi = 1e3,
+	 .flags = ARG_REQUIRED | ARG_EXCL_LO, .meta = "M"},
+	{.key = "E", .type = ARG_NUM, .dim = "Pa", .lo = 0, .hi = 1e15, .flags = ARG_EXCL_LO,
+	 .meta = "PA"},
+	{.key = "nu", .type = ARG_NUM, .dim = "", .lo = -0.99, .hi = 0.4999, .meta = "NU"},
+	{.key = "rho", .type = ARG_NUM, .dim = "kg/m3", .lo = 0, .hi = 1e6, .flags = ARG_EXCL_LO,
+	 .meta = "KG/M3"},
+	{.key = "zeta", .type = ARG_NUM, .dim = "", .lo = 0, .hi = 10, .meta = "Z"},
+	{.key = "nx", .type = ARG_INT, .lo = 2, .hi = 2000, .meta = "N"},
+	{.key = "ny", .type = ARG_INT, .lo = 2, .hi = 2000, .meta = "N"},
+	{.key = "modes", .type = ARG_INT, .lo = 1, .hi = 100000, .meta = "N"},
+	{.key = "fmax", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY, .flags = ARG_EXCL_LO,
+	 .meta = "HZ"},
+	{0},
+};
+
+const dva_cmd_entry cmd_model_plate_entry = {
+	.name = "model plate",
+	.summary = "an analytic simply supported rectangular plate (Kirchhoff)",
+	.help = "Modes of a simply supported Kirchhoff plate LX by LY of the given thickness:\n"
+	        "  w_mn = pi^2 (m^2/LX^2 + n^2/LY^2) sqrt(D / (rho h)),  D = E h^3 / (12 (1 - nu^2)),\n"
+	        "  phi_mn(x, y) = sin(m pi x / LX) sin(n pi y / LY),  M_mn = rho h LX LY / 4.\n"
+	        "Nodes on an NX by NY grid including the edges, labelled 1.. row by row (x fastest).\n"
+	        "Keeps the lowest 'modes N' modes (default 20) or those up to 'fmax HZ'.\n"
+	        "Defaults: aluminium (E 70GPa, nu 0.33, rho 2700 kg/m3), zeta 1%, 11 x 11 nodes.\n"
+	        "Example: model plate lx 1.2 ly 0.8 thickness 8mm nx 13 ny 9 modes 12",
+	.args = plate_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_plate,
+};
+
+/* model: the summary */
+static int exec_model(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	dva_session *s = c->s;
+	const dva_model *m = s->model;
+	static const char *const head[] = {"key", "value"};
+	dva_table *t = dva_table_new("model", 2, head);
+	if (!t)
+		return dva_fail(c, NULL, "out of memory");
+	char buf[256];
+	size_t r;
+#define KV(k, ...)                                                                                \
+	do {                                                                                      \
+		r = dva_table_row(t);                                                             \
+		dva_table_set(t, r, 0, "%s", k);                                                  \
+		dva_table_set(t, r, 1, __VA_ARGS__);                                              \
+	} while (0)
+	KV("source", "%s", m->source);
+	KV("nodes", "%zu", m->nn);
+	dva_fmt_modes(m, buf, sizeof buf);
+	KV("modes", "%zu (%s)", m->nm, buf);
+	KV("dof", "%c", m->dof ? m->dof : 'z');
+	KV("modal masses", "%s",
+	   m->mass_assumed ? "missing in the file: shapes taken as mass-normalised" : "as given");
+	if (m->nr)
+		KV("residual flexibility", "at %zu nodes", m->nr);
+	dva_excitation x;
+	if (dva_session_excitation(s, &x, c->e) == 0) {
+		buf[0] = 0;
+		for (size_t i = 0; i < x.nin && strlen(buf) < 200; i++)
+			snprintf(buf + strlen(buf), sizeof buf - strlen(buf), "%s%ld", i ? "," : "",
+			         m->nodes[x.in[i]].label);
+		KV("input", "node %s (%s)%s", buf, x.motion ? "motion" : "force",
+		   s->nin ? "" : " [default: antinode of mode 1]");
+		KV("output", "node %ld%s", m->nodes[x.out].label,
+		   s->has_out ? "" : " [default: antinode of mode 1]");
+	}
+	KV("response", "%s", dva_kind_name(s->kind));
+	dva_grid g = s->grid;
+	if (!(g.fmax > 0))
+		dva_session_default_grid(s, &g);
+	if (g.points)
+		KV("grid", "%.6g .. %.6g Hz, %zu points%s%s", g.fmin, g.fmax, g.points,
+		   g.log ? ", log" : "", s->grid.fmax > 0 ? "" : " [default]");
+	else
+		KV("grid", "%.6g .. %.6g Hz, step %.6g Hz", g.fmin, g.fmax, g.step);
+	if (s->band_hi > s->band_lo)
+		KV("band", "%.6g .. %.6g Hz", s->band_lo, s->band_hi);
+	else
+		KV("band", "the whole grid");
+	size_t on = 0;
+	for (size_t i = 0; i < s->na; i++)
+		on += s->abs[i].on != 0;
+	KV("absorbers", "%zu (%zu on)", s->na, on);
+#undef KV
+	dva_emit_table(s, t);
+	dva_table_free(t);
+	return 0;
+}
+
+static const dva_argspec no_args[] = {{0}};
+
+const dva_cmd_entry cmd_model_entry = {
+	.name = "model",
+	.summary = "summary of the model, excitation, grid and absorbers",
+	.help = "Prints where the model came from, its nodes and modes, the input and output\n"
+	        "nodes, the response kind, the frequency grid, the band and the absorbers.",
+	.args = no_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = exec_model,
+};
+
+/* modes [RANGE] */
+static int exec_modes(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	const dva_model *m = c->s->model;
+	const dva_argval *v = dva_arg(c, "range");
+	static const char *const head[] = {"mode",     "freq_hz", "modal_mass", "zeta",
+	                                   "antinode", "phi_max", "scaled_mass"};
+	dva_table *t = dva_table_new("modes", 7, head);
+	if (!t)
+		return dva_fail(c, NULL, "out of memory");
+	size_t n = v ? v->nlist : m->nm;
+	for (size_t k = 0; k < n; k++) {
+		double jj = v ? v->list[k] : (double)k + 1;
+		if (jj < 1 || jj > (double)m->nm) {
+			dva_table_free(t);
+			return dva_fail(c, "range", "no mode %g: the model has modes 1 to %zu", jj, m->nm);
+		}
+		size_t j = (size_t)jj - 1;
+		size_t r = dva_table_row(t);
+		double pm = dva_model_phimax(m, j);
+		dva_table_set(t, r, 0, "%zu", j + 1);
+		dva_table_num(t, r, 1, m->freq[j]);
+		dva_table_num(t, r, 2, m->mass[j]);
+		dva_table_num(t, r, 3, m->zeta[j]);
+		dva_table_set(t, r, 4, "%ld", m->nodes[dva_model_antinode(m, j)].label);
+		dva_table_num(t, r, 5, pm);
+		dva_table_num(t, r, 6, pm > 0 ? m->mass[j] / (pm * pm) : NAN);
+	}
+	dva_emit_table(c->s, t);
+	dva_table_free(t);
+	return 0;
+}
+
+static const dva_argspec modes_args[] = {
+	{.key = "range", .type = ARG_LABELS, .flags = ARG_POSITIONAL, .meta = "RANGE"},
+	{0},
+};
+
+const dva_cmd_entry cmd_modes_entry = {
+	.name = "modes",
+	.summary = "table of modes: frequency, modal mass, damping, antinode",
+	.help = "Columns: mode (from 1), freq_hz, modal_mass (M_j = phi_j' M phi_j), zeta,\n"
+	        "antinode (the node of largest |phi_j|), phi_max, scaled_mass (M_j / phi_max^2: the\n"
+	        "modal mass with the shape scaled to max |phi_j| = 1, which 'mu' refers to).\n"
+	        "RANGE: mode numbers, 1,3,5 or 2..6.",
+	.args = modes_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = exec_modes,
+};
+
+static int keep_and_replace(dva_ctx *c, unsigned char *keep)
+{
+	dva_session *s = c->s;
+	size_t kept = 0;
+	for (size_t j = 0; j < s->model->nm; j++)
+		kept += keep[j] != 0;
+	if (!kept) {
+		free(keep);
+		return dva_fail(c, NULL, "that would keep no mode");
+	}
+	dva_model *m = dva_model_copy(s->model, c->e);
+	if (!m || dva_model_keep_modes(m, keep, c->e)) {
+		free(keep);
+		dva_model_free(m);
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	}
+	free(keep);
+	dva_session_replace_model(s, m);
+	dva_session_model_cmd(s, c->cl->text);
+	dva_out(s, "modes: %zu kept\n", m->nm);
+	return 0;
+}
+
+/* modes keep RANGE */
+static int exec_keep(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	const dva_model *m = c->s->model;
+	const dva_argval *v = dva_arg(c, "range");
+	unsigned char *keep = calloc(m->nm, 1);
+	if (!keep)
+		return dva_fail(c, NULL, "out of memory");
+	for (size_t k = 0; k < v->nlist; k++) {
+		double jj = v->list[k];
+		if (jj < 1 || jj > (double)m->nm) {
+			free(keep);
+			return dva_fail(c, "range", "no mode %g: the model has modes 1 to %zu", jj, m->nm);
+		}
+		keep[(size_t)jj - 1] = 1;
+	}
+	for (size_t i = 0; i < c->s->na; i++) {
+		long j = c->s->abs[i].mode;
+		if (j >= 0 && !keep[j]) {
+			free(keep);
+			return dva_fail(c, "range", "absorber %s targets mode %ld: keep it or retarget first",
+			                c->s->abs[i].name, j + 1);
+		}
+	}
+	/* renumber absorber target modes */
+	for (size_t i = 0; i < c->s->na; i++) {
+		long j = c->s->abs[i].mode, nj = 0;
+		if (j < 0)
+			continue;
+		for (long q = 0; q < j; q++)
+			nj += keep[q] != 0;
+		c->s->abs[i].mode = nj;
+	}
+	return keep_and_replace(c, keep);
+}
+
+static const dva_argspec keep_args[] = {
+	{.key = "range", .type = ARG_LABELS, .flags = ARG_POSITIONAL | ARG_REQUIRED, .meta = "RANGE"},
+	{0},
+};
+
+const dva_cmd_entry cmd_modes_keep_entry = {
+	.name = "modes keep",
+	.summary = "truncate the model to the listed modes",
+	.help = "Keeps the modes numbered in RANGE (1,2,5 or 1..8) and drops the others; modes are\n"
+	        "numbered afresh from 1. Absorbers stay; one that targets a dropped mode is an error.",
+	.args = keep_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_keep,
+};
+
+/* modes fmax F */
+static int exec_fmax(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	const dva_model *m = c->s->model;
+	double f = dva_num(c, "f", 0);
+	unsigned char *keep = calloc(m->nm, 1);
+	if (!keep)
+		return dva_fail(c, NULL, "out of memory");
+	for (size_t j = 0; j < m->nm; j++)
+		keep[j] = m->freq[j] <= f;
+	for (size_t i = 0; i < c->s->na; i++) {
+		long j = c->s->abs[i].mode;
+		if (j >= 0 && !keep[j]) {
+			free(keep);
+			return dva_fail(c, "f", "absorber %s targets mode %ld (%.6g Hz) above %.6g Hz",
+			                c->s->abs[i].name, j + 1, m->freq[j], f);
+		}
+	}
+	for (size_t i = 0; i < c->s->na; i++) {
+		long j = c->s->abs[i].mode, nj = 0;
+		if (j < 0)
+			continue;
+		for (long q = 0; q < j; q++)
+			nj += keep[q] != 0;
+		c->s->abs[i].mode = nj;
+	}
+	return keep_and_replace(c, keep);
+}
+
+static const dva_argspec fmax_args[] = {
+	{.key = "f", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY,
+	 .flags = ARG_POSITIONAL | ARG_REQUIRED | ARG_EXCL_LO, .meta = "HZ"},
+	{0},
+};
+
+const dva_cmd_entry cmd_modes_fmax_entry = {
+	.name = "modes fmax",
+	.summary = "truncate the model to the modes up to a frequency",
+	.help = "Keeps the modes of frequency up to HZ.",
+	.args = fmax_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_fmax,
+};
+
+/* modes damping Z [RANGE] */
+static int exec_damping(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	dva_session *s = c->s;
+	const dva_argval *v = dva_arg(c, "range");
+	double z = dva_num(c, "zeta", 0);
+	dva_model *m = dva_model_copy(s->model, c->e);
+	if (!m)
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	size_t n = v ? v->nlist : m->nm;
+	for (size_t k = 0; k < n; k++) {
+		double jj = v ? v->list[k] : (double)k + 1;
+		if (jj < 1 || jj > (double)m->nm) {
+			dva_model_free(m);
+			return dva_fail(c, "range", "no mode %g: the model has modes 1 to %zu", jj, m->nm);
+		}
+		m->zeta[(size_t)jj - 1] = z;
+	}
+	dva_session_replace_model(s, m);
+	dva_session_model_cmd(s, c->cl->text);
+	dva_out(s, "modes: damping %.4g on %zu mode%s\n", z, n, n == 1 ? "" : "s");
+	return 0;
+}
+
+static const dva_argspec damping_args[] = {
+	{.key = "zeta", .type = ARG_NUM, .dim = "", .lo = 0, .hi = 10,
+	 .flags = ARG_POSITIONAL | ARG_REQUIRED, .meta = "Z"},
+	{.key = "range", .type = ARG_LABELS, .flags = ARG_POSITIONAL, .meta = "RANGE"},
+	{0},
+};
+
+const dva_cmd_entry cmd_modes_damping_entry = {
+	.name = "modes damping",
+	.summary = "override the modal damping ratios",
+	.help = "Sets the viscous damping ratio of the modes in RANGE (all when omitted) to Z.\n"
+	        "Example: modes damping 2% 1..4",
+	.args = damping_args,
+	.flags = CMD_DESIGN,
+	.exec = exec_damping,
+};
+
+/* node ID | node near X Y [Z] */
+static int exec_node(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	const dva_model *m = c->s->model;
+	size_t i;
+	double dist = NAN;
+	const dva_argval *near = dva_arg(c, "near");
+	if (near) {
+		double x = near->num[0], y = near->num[1], z = near->n > 2 ? near->num[2] : 0;
+		i = dva_model_nearest(m, x, y, z, near->n > 2);
+		const dva_node *nd = &m->nodes[i];
+		dist = sqrt((nd->x - x) * (nd->x - x) + (nd->y - y) * (nd->y - y) +
+		            (near->n > 2 ? (nd->z - z) * (nd->z - z) : 0));
+	} else if (dva_arg_node(c, "id", &i)) {
+		return -1;
+	}
+	const dva_node *nd = &m->nodes[i];
+	if (isnan(dist))
+		dva_out(c->s, "node %ld at (%.6g, %.6g, %.6g) m\n", nd->label, nd->x, nd->y, nd->z);
+	else
+		dva_out(c->s, "node %ld at (%.6g, %.6g, %.6g) m, %.4g m away\n", nd->label, nd->x, nd->y,
+		        nd->z, dist);
+	static const char *const head[] = {"mode", "freq_hz", "phi", "phi_rel"};
+	dva_table *t = dva_table_new(NULL, 4, head);
+	if (!t)
+		return dva_fail(c, NULL, "out of memory");
+	for (size_t j = 0; j < m->nm; j++) {
+		size_t r = dva_table_row(t);
+		double pm = dva_model_phimax(m, j);
+		dva_table_set(t, r, 0, "%zu", j + 1);
+		dva_table_num(t, r, 1, m->freq[j]);
+		dva_table_num(t, r, 2, dva_model_phi(m, i, j));
+		dva_table_num(t, r, 3, pm > 0 ? dva_model_phi(m, i, j) / pm : NAN);
+	}
+	dva_emit_table(c->s, t);
+	dva_table_free(t);
+	return 0;
+}
+
+static const dva_argspec node_args[] = {
+	{.key = "id", .type = ARG_LABELS, .flags = ARG_POSITIONAL | ARG_REQUIRED, .group = "which",
+	 .meta = "ID"},
+	{.key = "near", .type = ARG_NUM, .dim = "m", .nmin = 2, .nmax = 3, .flags = ARG_REQUIRED,
+	 .group = "which", .meta = "X Y [Z]"},
+	{0},
+};
+
+const dva_cmd_entry cmd_node_entry = {
+	.name = "node",
+	.summary = "coordinates and shape values at a node",
+	.help = "node ID prints the node's coordinates and, per mode, phi and phi / max|phi|.\n"
+	        "node near X Y [Z] finds the node nearest to a point (in the x-y plane without Z).",
+	.args = node_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = exec_node,
+};
+
+/* antinode MODE */
+static int exec_antinode(dva_ctx *c)
+{
+	size_t j;
+	if (dva_arg_mode(c, "mode", &j))
+		return -1;
+	const dva_model *m = c->s->model;
+	size_t i = dva_model_antinode(m, j);
+	const dva_node *nd = &m->nodes[i];
+	dva_out(c->s, "mode %zu (%.6g Hz): antinode node %ld at (%.6g, %.6g, %.6g) m, phi %.6g\n",
+	        j + 1, m->freq[j], nd->label, nd->x, nd->y, nd->z, dva_model_phi(m, i, j));
+	return 0;
+}
+
+static const dva_argspec antinode_args[] = {
+	{.key = "mode", .type = ARG_INT, .lo = 1, .hi = 1e9, .flags = ARG_POSITIONAL | ARG_REQUIRED,
+	 .meta = "MODE"},
+	{0},
+};
+
+const dva_cmd_entry cmd_antinode_entry = {
+	.name = "antinode",
+	.summary = "the node where a mode's |phi| is largest",
+	.help = "antinode MODE: the node where |phi| of mode MODE (from 1) is largest - where an\n"
+	        "absorber for that mode works best.",
+	.args = antinode_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = exec_antinode,
+};
+

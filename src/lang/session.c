@@ -1,0 +1,641 @@
+/* The session: state, transactions (snapshot / commit / rollback), the
+ * helpers commands share (excitation, grid, curves), and the runner that
+ * takes text to commands, reporting errors with file, line, column and a
+ * caret. */
+#include "session.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define MAX_SOURCE_DEPTH 16
+
+static void model_release(dva_model *m)
+{
+	if (m && --m->refs <= 0)
+		dva_model_free(m);
+}
+
+static void signal_release(dva_signal *g)
+{
+	if (g && --g->refs <= 0)
+		dva_signal_free(g);
+}
+
+dva_session *dva_session_new(dva_frontend *fe)
+{
+	dva_session *s = calloc(1, sizeof *s);
+	if (!s)
+		return NULL;
+	s->fe = fe;
+	s->kind = DVA_RECEPTANCE;
+	s->format = DVA_FMT_TEXT;
+	s->solver = DVA_SOLVER_FAST;
+	return s;
+}
+
+static void free_curves(dva_curve *c, size_t n)
+{
+	for (size_t i = 0; i < n; i++) {
+		free(c[i].f);
+		free(c[i].H);
+	}
+	free(c);
+}
+
+void dva_session_free(dva_session *s)
+{
+	if (!s)
+		return;
+	model_release(s->model);
+	signal_release(s->signal);
+	free(s->model_cmds);
+	free(s->abs);
+	free_curves(s->curves, s->ncurves);
+	free(s);
+}
+
+void dva_out(dva_session *s, const char *fmt, ...)
+{
+	char buf[8192];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(buf, sizeof buf, fmt, ap);
+	va_end(ap);
+	if (s->fe && s->fe->print)
+		s->fe->print(s->fe, buf);
+}
+
+void dva_warn(dva_session *s, const char *fmt, ...)
+{
+	char buf[2048];
+	int n = snprintf(buf, sizeof buf, "warning: ");
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(buf + n, sizeof buf - (size_t)n, fmt, ap);
+	va_end(ap);
+	if (s->fe && s->fe->error)
+		s->fe->error(s->fe, buf);
+}
+
+void dva_emit_table(dva_session *s, const dva_table *t)
+{
+	if (s->fe && s->fe->table)
+		s->fe->table(s->fe, s, t);
+}
+
+int dva_interrupted(const dva_session *s)
+{
+	return s->interrupt && *s->interrupt;
+}
+
+void dva_session_clear_curves(dva_session *s)
+{
+	free_curves(s->curves, s->ncurves);
+	s->curves = NULL;
+	s->ncurves = 0;
+}
+
+int dva_session_add_curve(dva_session *s, const char *label, const double *f,
+                          const double complex *H, size_t n, dva_err *e)
+{
+	dva_curve *c = realloc(s->curves, (s->ncurves + 1) * sizeof *c);
+	if (!c)
+		return dva_err_set(e, "out of memory");
+	s->curves = c;
+	dva_curve *k = &c[s->ncurves];
+	memset(k, 0, sizeof *k);
+	snprintf(k->label, sizeof k->label, "%s", label);
+	k->f = malloc((n ? n : 1) * sizeof *k->f);
+	k->H = malloc((n ? n : 1) * sizeof *k->H);
+	if (!k->f || !k->H) {
+		free(k->f);
+		free(k->H);
+		return dva_err_set(e, "out of memory");
+	}
+	memcpy(k->f, f, n * sizeof *f);
+	memcpy(k->H, H, n * sizeof *H);
+	k->n = n;
+	s->ncurves++;
+	return 0;
+}
+
+void dva_session_set_model(dva_session *s, dva_model *m, const char *cmd)
+{
+	model_release(s->model);
+	s->model = m;
+	if (m)
+		m->refs++;
+	free(s->model_cmds);
+	s->model_cmds = cmd ? strdup(cmd) : NULL;
+	/* absorbers and the excitation refer to nodes of the old model */
+	s->na = 0;
+	s->nin = 0;
+	s->has_out = 0;
+	dva_session_clear_curves(s);
+}
+
+void dva_session_replace_model(dva_session *s, dva_model *m)
+{
+	model_release(s->model);
+	s->model = m;
+	if (m)
+		m->refs++;
+}
+
+void dva_session_model_cmd(dva_session *s, const char *cmd)
+{
+	size_t a = s->model_cmds ? strlen(s->model_cmds) : 0, b = strlen(cmd);
+	char *n = realloc(s->model_cmds, a + b + 2);
+	if (!n)
+		return;
+	if (a)
+		n[a++] = '\n';
+	memcpy(n + a, cmd, b + 1);
+	s->model_cmds = n;
+}
+
+void dva_session_set_signal(dva_session *s, dva_signal *g)
+{
+	signal_release(s->signal);
+	s->signal = g;
+	if (g)
+		g->refs++;
+}
+
+int dva_need_model(dva_ctx *c)
+{
+	if (!c->s->model)
+		return dva_fail(c, NULL, "no model: make one ('model sdof ...', 'model plate ...') or "
+		                         "'load model FILE'");
+	return 0;
+}
+
+long dva_session_find_abs(const dva_session *s, const char *name)
+{
+	for (size_t i = 0; i < s->na; i++)
+		if (strcmp(s->abs[i].name, name) == 0)
+			return (long)i;
+	return -1;
+}
+
+int dva_session_excitation(const dva_session *s, dva_excitation *x, dva_err *e)
+{
+	const dva_model *m = s->model;
+	if (!m)
+		return dva_err_set(e, "no model");
+	memset(x, 0, sizeof *x);
+	x->kind = s->kind;
+	x->motion = s->motion;
+	size_t dflt = m->nm ? dva_model_antinode(m, 0) : 0;
+	if (s->nin == 0) {
+		x->nin = 1;
+		x->in[0] = dflt;
+	} else {
+		for (size_t i = 0; i < s->nin; i++) {
+			long k = dva_model_find(m, s->in_label[i]);
+			if (k < 0)
+				return dva_err_set(e, "input node %ld is not in the model", s->in_label[i]);
+			x->in[i] = (size_t)k;
+		}
+		x->nin = s->nin;
+	}
+	if (!s->has_out) {
+		x->out = dflt;
+	} else {
+		long k = dva_model_find(m, s->out_label);
+		if (k < 0)
+			return dva_err_set(e, "output node %ld is not in the model", s->out_label);
+		x->out = (size_t)k;
+	}
+	return 0;
+}
+
+void dva_session_default_grid(const dva_session *s, dva_grid *g)
+{
+	memset(g, 0, sizeof *g);
+	const dva_model *m = s->model;
+	double lo = 1, hi = 100;
+	if (m && m->nm) {
+		lo = hi = m->freq[0];
+		for (size_t j = 0; j < m->nm; j++) {
+			if (m->freq[j] < lo)
+				lo = m->freq[j];
+			if (m->freq[j] > hi)
+				hi = m->freq[j];
+		}
+		hi = fmax(1.2 * hi, 2 * lo);
+		lo = 0.5 * lo;
+	}
+	g->fmin = lo;
+	g->fmax = hi;
+	g->points = 2000;
+}
+
+int dva_session_freqs(const dva_session *s, double **f, size_t *nf, dva_err *e)
+{
+	dva_grid g = s->grid;
+	if (!(g.fmax > 0))
+		dva_session_default_grid(s, &g);
+	return dva_grid_make(&g, f, nf, e);
+}
+
+void dva_session_band(const dva_session *s, const double *f, size_t nf, double *lo, double *hi)
+{
+	if (s->band_hi > s->band_lo) {
+		*lo = s->band_lo;
+		*hi = s->band_hi;
+	} else {
+		*lo = nf ? f[0] : 0;
+		*hi = nf ? f[nf - 1] : 0;
+	}
+}
+
+int dva_session_curves(const dva_session *s, double **fp, size_t *nfp, double complex **bare,
+                       double complex **dva, dva_err *e)
+{
+	double *f = NULL;
+	size_t nf = 0;
+	double complex *hb = NULL, *hd = NULL;
+	dva_excitation x;
+	if (fp)
+		*fp = NULL;
+	if (bare)
+		*bare = NULL;
+	if (dva)
+		*dva = NULL;
+	if (dva_session_excitation(s, &x, e) || dva_session_freqs(s, &f, &nf, e))
+		return -1;
+	if (bare) {
+		hb = malloc(nf * sizeof *hb);
+		if (!hb || dva_response(s->model, NULL, 0, &x, s->solver, f, nf, hb, e))
+			goto fail;
+	}
+	if (dva) {
+		hd = malloc(nf * sizeof *hd);
+		if (!hd || dva_response(s->model, s->abs, s->na, &x, s->solver, f, nf, hd, e))
+			goto fail;
+	}
+	if (fp)
+		*fp = f;
+	else
+		free(f);
+	if (nfp)
+		*nfp = nf;
+	if (bare)
+		*bare = hb;
+	if (dva)
+		*dva = hd;
+	return 0;
+fail:
+	if (e && !e->msg[0])
+		dva_err_set(e, "out of memory");
+	free(f);
+	free(hb);
+	free(hd);
+	return -1;
+}
+
+/* Transactions. The snapshot holds references to the model and signal and
+ * deep copies of everything else that a command may change. */
+int dva_session_snapshot(const dva_session *s, dva_snapshot *snap, dva_err *e)
+{
+	dva_session *c = &snap->saved;
+	*c = *s;
+	c->abs = NULL;
+	c->model_cmds = NULL;
+	c->curves = NULL;
+	c->ncurves = 0;
+	if (s->na) {
+		c->abs = malloc(s->na * sizeof *c->abs);
+		if (!c->abs)
+			return dva_err_set(e, "out of memory");
+		memcpy(c->abs, s->abs, s->na * sizeof *c->abs);
+		c->cap = s->na;
+	} else {
+		c->cap = 0;
+	}
+	if (s->model_cmds && !(c->model_cmds = strdup(s->model_cmds)))
+		goto oom;
+	for (size_t i = 0; i < s->ncurves; i++)
+		if (dva_session_add_curve(c, s->curves[i].label, s->curves[i].f, s->curves[i].H,
+		                          s->curves[i].n, e))
+			goto oom;
+	if (c->model)
+		c->model->refs++;
+	if (c->signal)
+		c->signal->refs++;
+	return 0;
+oom:
+	free(c->abs);
+	free(c->model_cmds);
+	free_curves(c->curves, c->ncurves);
+	return dva_err_set(e, "out of memory");
+}
+
+static void snapshot_drop(dva_session *c)
+{
+	model_release(c->model);
+	signal_release(c->signal);
+	free(c->abs);
+	free(c->model_cmds);
+	free_curves(c->curves, c->ncurves);
+}
+
+void dva_session_commit(dva_session *s, dva_snapshot *snap)
+{
+	(void)s;
+	snapshot_drop(&snap->saved);
+}
+
+void dva_session_rollback(dva_session *s, dva_snapshot *snap)
+{
+	dva_session *c = &snap->saved;
+	/* what survives the rollback: the frontend, the interrupt flag, the depth */
+	dva_frontend *fe = s->fe;
+	volatile sig_atomic_t *intr = s->interrupt;
+	int depth = s->depth, allow = s->allow_shell;
+	snapshot_drop(s);
+	*s = *c;
+	s->fe = fe;
+	s->interrupt = intr;
+	s->depth = depth;
+	s->allow_shell = allow;
+}
+
+/* Error reports: FILE:LINE:COL: message, the line, and a caret under the place. */
+static void report(dva_session *s, const dva_cmdline *cl, int line, int col, const char *msg)
+{
+	char buf[4096];
+	size_t len = 0;
+	const char *text = cl && cl->script ? dva_script_line(cl->script, line, &len) : NULL;
+	const char *file = cl ? cl->file : "dva";
+	int n = snprintf(buf, sizeof buf, "%s:%d:%d: %s", file, line, col, msg);
+	if (text && n > 0 && (size_t)n < sizeof buf) {
+		if (len > 1000)
+			len = 1000;
+		n += snprintf(buf + n, sizeof buf - (size_t)n, "\n  %.*s\n  ", (int)len, text);
+		for (int i = 1; i < col && (size_t)n + 2 < sizeof buf && (size_t)(i - 1) < len; i++)
+			buf[n++] = text[i - 1] == '\t' ? '\t' : ' ';
+		if ((size_t)n + 2 < sizeof buf) {
+			buf[n++] = '^';
+			buf[n] = 0;
+		}
+	}
+	if (s->fe && s->fe->error)
+		s->fe->error(s->fe, buf);
+}
+
+static double now(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Runs one command line. Returns 0, -1 (failed) or 2 (quit). */
+static int run_one(dva_session *s, const dva_cmdline *cl, const dva_run_opts *o)
+{
+	dva_err e = {{0}};
+	size_t nw = 0, bad = 0;
+	double t0 = now();
+	const dva_cmd_entry *cmd = dva_cmd_lookup(cl, &nw, &bad, &e);
+	if (!cmd) {
+		const dva_token *t = &cl->tok[bad < cl->ntok ? bad : 0];
+		report(s, cl, t->line, t->col, e.msg);
+		return -1;
+	}
+	if ((cmd->flags & CMD_UNSAFE) && !s->allow_shell) {
+		report(s, cl, cl->tok[0].line, cl->tok[0].col,
+		       "this command runs a shell: start dva with --allow-shell to permit it");
+		return -1;
+	}
+	dva_args args;
+	long badtok = -1;
+	if (dva_args_parse(cmd, cl, nw, &args, &e, &badtok)) {
+		const dva_token *t = &cl->tok[badtok >= 0 && (size_t)badtok < cl->ntok ? (size_t)badtok : 0];
+		report(s, cl, t->line, t->col, e.msg);
+		dva_args_free(&args);
+		return -1;
+	}
+	dva_snapshot snap;
+	if (dva_session_snapshot(s, &snap, &e)) {
+		report(s, cl, cl->tok[0].line, cl->tok[0].col, e.msg);
+		dva_args_free(&args);
+		return -1;
+	}
+	dva_ctx ctx = {.s = s, .cl = cl, .cmd = cmd, .args = &args, .e = &e};
+	s->quit = 0;
+	int rc = cmd->exec(&ctx);
+	if (rc != 0) {
+		dva_session_rollback(s, &snap);
+		const dva_token *t = ctx.where ? ctx.where : &cl->tok[0];
+		report(s, cl, t->line, t->col, e.msg[0] ? e.msg : "failed");
+		dva_args_free(&args);
+		return -1;
+	}
+	dva_session_commit(s, &snap);
+	dva_args_free(&args);
+	if (o && o->journal && !(cmd->flags & CMD_NOJOURNAL) && s->depth == 0)
+		o->journal(o->journal_data, cl->text);
+	if (s->fe && s->fe->changed && (cmd->flags & CMD_DESIGN))
+		s->fe->changed(s->fe, s);
+	if (s->timer)
+		dva_out(s, "time: %.4f s\n", now() - t0);
+	if (s->quit)
+		return 2;
+	return 0;
+}
+
+int dva_run_text(dva_session *s, const char *text, const char *file, const dva_run_opts *o)
+{
+	dva_script sc;
+	dva_err e;
+	int line = 0, col = 0;
+	if (dva_lex(text, file, 1, &sc, &e, &line, &col)) {
+		/* show the caret under the lexical error too */
+		dva_script tmp = {.src = (char *)text, .first_line = 1};
+		dva_cmdline cl = {.file = file, .script = &tmp};
+		const char *msg = e.msg;
+		/* e.msg already carries FILE:LINE:COL: */
+		const char *p = strstr(msg, ": ");
+		for (int k = 0; k < 2 && p; k++)
+			p = strstr(p + 2, ": ");
+		report(s, &cl, line, col, p ? p + 2 : msg);
+		return 1;
+	}
+	int failed = 0;
+	for (size_t i = 0; i < sc.ncmd; i++) {
+		int rc = run_one(s, &sc.cmd[i], o);
+		if (rc == 2) {
+			dva_script_free(&sc);
+			return 2;
+		}
+		if (rc != 0) {
+			failed = 1;
+			if (!o || !o->keep_going)
+				break;
+		}
+		if (dva_interrupted(s))
+			break;
+	}
+	dva_script_free(&sc);
+	return failed;
+}
+
+int dva_run_file(dva_session *s, const char *path, const dva_run_opts *o)
+{
+	FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
+	if (!f) {
+		char msg[1024];
+		snprintf(msg, sizeof msg, "%s: cannot open", path);
+		if (s->fe && s->fe->error)
+			s->fe->error(s->fe, msg);
+		return 1;
+	}
+	size_t cap = 4096, n = 0;
+	char *buf = malloc(cap);
+	size_t k;
+	while (buf && (k = fread(buf + n, 1, cap - n - 1, f)) > 0) {
+		n += k;
+		if (cap - n < 2) {
+			char *nb = realloc(buf, cap * 2);
+			if (!nb) {
+				free(buf);
+				buf = NULL;
+				break;
+			}
+			buf = nb;
+			cap *= 2;
+		}
+	}
+	if (f != stdin)
+		fclose(f);
+	if (!buf) {
+		if (s->fe && s->fe->error)
+			s->fe->error(s->fe, "out of memory");
+		return 1;
+	}
+	buf[n] = 0;
+	if (memchr(buf, 0, n)) {
+		char msg[1024];
+		snprintf(msg, sizeof msg, "%s: not a text file (holds a NUL byte)", path);
+		if (s->fe && s->fe->error)
+			s->fe->error(s->fe, msg);
+		free(buf);
+		return 1;
+	}
+	int rc = dva_run_text(s, buf, strcmp(path, "-") == 0 ? "<stdin>" : path, o);
+	free(buf);
+	return rc;
+}
+
+int dva_session_source(dva_session *s, const char *path, dva_err *e)
+{
+	if (s->depth >= MAX_SOURCE_DEPTH)
+		return dva_err_set(e, "%s: scripts nested more than %d deep", path, MAX_SOURCE_DEPTH);
+	s->depth++;
+	dva_run_opts o = {0};
+	int rc = dva_run_file(s, path, &o);
+	s->depth--;
+	if (rc == 1)
+		return dva_err_set(e, "%s failed (nothing it did is kept)", path);
+	if (rc == 2)
+		s->quit = 1;
+	return 0;
+}
+
+static const char *kind_name(dva_resp_kind k)
+{
+	switch (k) {
+	case DVA_RECEPTANCE:
+		return "receptance";
+	case DVA_MOBILITY:
+		return "mobility";
+	case DVA_ACCELERANCE:
+		return "accelerance";
+	case DVA_TRANSMISSIBILITY:
+		return "transmissibility";
+	}
+	return "receptance";
+}
+
+const char *dva_kind_name(dva_resp_kind k)
+{
+	return kind_name(k);
+}
+
+/* Appends formatted text to a growing buffer. */
+typedef struct sbuf {
+	char *p;
+	size_t n, cap;
+} sbuf;
+
+static void sb_printf(sbuf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void sb_printf(sbuf *b, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	int k = vsnprintf(NULL, 0, fmt, ap);
+	va_end(ap);
+	if (k < 0)
+		return;
+	if (b->n + (size_t)k + 1 > b->cap) {
+		size_t nc = (b->cap + (size_t)k + 1) * 2;
+		char *np = realloc(b->p, nc);
+		if (!np)
+			return;
+		b->p = np;
+		b->cap = nc;
+	}
+	va_start(ap, fmt);
+	vsnprintf(b->p + b->n, b->cap - b->n, fmt, ap);
+	va_end(ap);
+	b->n += (size_t)k;
+}
+
+char *dva_session_script(const dva_session *s)
+{
+	sbuf b = {0};
+	sb_printf(&b, "# dva session: replay with 'dva FILE' or 'source FILE'\n");
+	if (s->model_cmds)
+		sb_printf(&b, "%s\n", s->model_cmds);
+	if (s->model) {
+		if (s->nin) {
+			sb_printf(&b, "input node ");
+			for (size_t i = 0; i < s->nin; i++)
+				sb_printf(&b, "%s%ld", i ? "," : "", s->in_label[i]);
+			sb_printf(&b, " %s\n", s->motion ? "motion" : "force");
+		}
+		if (s->has_out)
+			sb_printf(&b, "output node %ld\n", s->out_label);
+	}
+	sb_printf(&b, "response %s\n", kind_name(s->kind));
+	if (s->grid.fmax > 0) {
+		sb_printf(&b, "freq %.17g %.17g", s->grid.fmin, s->grid.fmax);
+		if (s->grid.points)
+			sb_printf(&b, " points %zu", s->grid.points);
+		else
+			sb_printf(&b, " step %.17g", s->grid.step);
+		sb_printf(&b, "%s\n", s->grid.log ? " log" : "");
+	}
+	if (s->band_hi > s->band_lo)
+		sb_printf(&b, "band %.17g %.17g\n", s->band_lo, s->band_hi);
+	static const char *fmts[] = {"text", "csv", "markdown"};
+	sb_printf(&b, "set format %s\n", fmts[s->format]);
+	sb_printf(&b, "set solver %s\n", s->solver == DVA_SOLVER_FULL ? "full" : "fast");
+	if (s->model)
+		for (size_t i = 0; i < s->na; i++) {
+			const dva_absorber *a = &s->abs[i];
+			sb_printf(&b, "dva add %s node %ld mass %.17g k %.17g c %.17g", a->name,
+			          s->model->nodes[a->node].label, a->m, a->k, a->c);
+			if (a->mode >= 0)
+				sb_printf(&b, " mode %ld", a->mode + 1);
+			sb_printf(&b, "\n");
+			if (!a->on)
+				sb_printf(&b, "dva off %s\n", a->name);
+		}
+	return b.p;
+}

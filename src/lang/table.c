@@ -1,0 +1,212 @@
+/* Result tables and their three renderings: aligned text for people, CSV for
+ * scripts (stable column names, documented in dva(5)), Markdown for reports. */
+#include "table.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../io/io.h"
+
+static char *xstrdup(const char *s)
+{
+	char *d = malloc(strlen(s) + 1);
+	if (d)
+		strcpy(d, s);
+	return d;
+}
+
+dva_table *dva_table_new(const char *title, size_t ncol, const char *const *head)
+{
+	dva_table *t = calloc(1, sizeof *t);
+	if (!t)
+		return NULL;
+	t->ncol = ncol;
+	t->head = calloc(ncol ? ncol : 1, sizeof *t->head);
+	if (!t->head) {
+		free(t);
+		return NULL;
+	}
+	for (size_t i = 0; i < ncol; i++)
+		t->head[i] = xstrdup(head[i]);
+	t->title = title ? xstrdup(title) : NULL;
+	return t;
+}
+
+void dva_table_free(dva_table *t)
+{
+	if (!t)
+		return;
+	for (size_t i = 0; i < t->ncol; i++)
+		free(t->head[i]);
+	for (size_t i = 0; i < t->nrow * t->ncol; i++)
+		free(t->cell[i]);
+	free(t->head);
+	free(t->cell);
+	free(t->title);
+	free(t);
+}
+
+size_t dva_table_row(dva_table *t)
+{
+	if (t->nrow == t->cap) {
+		size_t nc = t->cap ? 2 * t->cap : 16;
+		char **c = realloc(t->cell, nc * t->ncol * sizeof *c);
+		if (!c)
+			abort(); /* tables are small; running out here means the process is lost anyway */
+		t->cell = c;
+		t->cap = nc;
+	}
+	for (size_t i = 0; i < t->ncol; i++)
+		t->cell[t->nrow * t->ncol + i] = NULL;
+	return t->nrow++;
+}
+
+void dva_table_set(dva_table *t, size_t row, size_t col, const char *fmt, ...)
+{
+	if (row >= t->nrow || col >= t->ncol)
+		return;
+	char buf[512];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(buf, sizeof buf, fmt, ap);
+	va_end(ap);
+	char **c = &t->cell[row * t->ncol + col];
+	free(*c);
+	*c = xstrdup(buf);
+}
+
+void dva_table_num(dva_table *t, size_t row, size_t col, double v)
+{
+	if (isnan(v))
+		dva_table_set(t, row, col, "%s", "");
+	else
+		dva_table_set(t, row, col, "%.6g", v);
+}
+
+static const char *cell(const dva_table *t, size_t r, size_t c)
+{
+	const char *s = t->cell[r * t->ncol + c];
+	return s ? s : "";
+}
+
+/* Display width of UTF-8 text: count code points, not bytes. */
+static size_t width(const char *s)
+{
+	size_t n = 0;
+	for (; *s; s++)
+		n += ((unsigned char)*s & 0xC0) != 0x80;
+	return n;
+}
+
+static int numeric(const char *s)
+{
+	if (!*s)
+		return 1;
+	char *end;
+	strtod(s, &end);
+	return *end == 0 || *end == '%';
+}
+
+static void csv_field(const char *s, FILE *out)
+{
+	if (!strpbrk(s, ",\"\n\r")) {
+		fputs(s, out);
+		return;
+	}
+	fputc('"', out);
+	for (; *s; s++) {
+		if (*s == '"')
+			fputc('"', out);
+		fputc(*s, out);
+	}
+	fputc('"', out);
+}
+
+void dva_table_render(const dva_table *t, dva_format f, FILE *out)
+{
+	if (f == DVA_FMT_CSV) {
+		for (size_t c = 0; c < t->ncol; c++) {
+			if (c)
+				fputc(',', out);
+			csv_field(t->head[c], out);
+		}
+		fputc('\n', out);
+		for (size_t r = 0; r < t->nrow; r++) {
+			for (size_t c = 0; c < t->ncol; c++) {
+				if (c)
+					fputc(',', out);
+				csv_field(cell(t, r, c), out);
+			}
+			fputc('\n', out);
+		}
+		return;
+	}
+	size_t *w = calloc(t->ncol ? t->ncol : 1, sizeof *w);
+	int *right = calloc(t->ncol ? t->ncol : 1, sizeof *right);
+	if (!w || !right) {
+		free(w);
+		free(right);
+		return;
+	}
+	for (size_t c = 0; c < t->ncol; c++) {
+		w[c] = width(t->head[c]);
+		right[c] = 1;
+		for (size_t r = 0; r < t->nrow; r++) {
+			size_t k = width(cell(t, r, c));
+			if (k > w[c])
+				w[c] = k;
+			if (!numeric(cell(t, r, c)))
+				right[c] = 0;
+		}
+	}
+	if (t->title && t->title[0])
+		fprintf(out, f == DVA_FMT_MARKDOWN ? "**%s**\n\n" : "%s\n", t->title);
+	const char *sep = f == DVA_FMT_MARKDOWN ? " | " : "  ";
+	for (int r = -1; r < (int)t->nrow; r++) {
+		if (f == DVA_FMT_MARKDOWN)
+			fputs("| ", out);
+		for (size_t c = 0; c < t->ncol; c++) {
+			const char *s = r < 0 ? t->head[c] : cell(t, (size_t)r, c);
+			size_t pad = w[c] - width(s);
+			int last = c + 1 == t->ncol;
+			if (right[c])
+				fprintf(out, "%*s%s", (int)pad, "", s);
+			else
+				fprintf(out, "%s%*s", s,
+				        (last && f != DVA_FMT_MARKDOWN) ? 0 : (int)pad, "");
+			if (!last)
+				fputs(sep, out);
+		}
+		fputs(f == DVA_FMT_MARKDOWN ? " |\n" : "\n", out);
+		if (r < 0 && f == DVA_FMT_MARKDOWN) {
+			fputs("|", out);
+			for (size_t c = 0; c < t->ncol; c++) {
+				fputc(right[c] ? ' ' : ':', out);
+				for (size_t k = 0; k < w[c]; k++)
+					fputc('-', out);
+				fputs(right[c] ? ":|" : " |", out);
+			}
+			fputc('\n', out);
+		}
+	}
+	free(w);
+	free(right);
+}
+
+static int write_csv(FILE *f, const void *data, dva_err *e)
+{
+	dva_table_render(data, DVA_FMT_CSV, f);
+	return 0;
+}
+
+int dva_table_write_csv(const dva_table *t, const char *path, char *err, size_t errlen)
+{
+	dva_err e;
+	if (dva_write_atomic(path, write_csv, t, &e) != 0) {
+		snprintf(err, errlen, "%s", e.msg);
+		return -1;
+	}
+	return 0;
+}
