@@ -9,10 +9,13 @@
 int dva_err_set(dva_err *e, const char *fmt, ...)
 {
 	if (e) {
+		/* through a copy: callers may pass e->msg itself as an argument */
+		char buf[DVA_ERRLEN];
 		va_list ap;
 		va_start(ap, fmt);
-		vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+		vsnprintf(buf, sizeof buf, fmt, ap);
 		va_end(ap);
+		memcpy(e->msg, buf, sizeof buf);
 	}
 	return -1;
 }

@@ -2,6 +2,7 @@
  * kind, the frequency grid and the band that reports and objectives use. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cmdutil.h"

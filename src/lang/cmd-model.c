@@ -181,26 +181,18 @@ const dva_cmd_entry cmd_model_entry = {
 	.exec = exec_model,
 };
 
-/* modes [RANGE] */
-static int exec_modes(dva_ctx *c)
+/* The modes table for mode numbers list[0..n) (1-based), or all when list is NULL. */
+dva_table *dva_modes_table(const dva_model *m, const double *list, size_t n)
 {
-	if (dva_need_model(c))
-		return -1;
-	const dva_model *m = c->s->model;
-	const dva_argval *v = dva_arg(c, "range");
 	static const char *const head[] = {"mode",     "freq_hz", "modal_mass", "zeta",
 	                                   "antinode", "phi_max", "scaled_mass"};
 	dva_table *t = dva_table_new("modes", 7, head);
 	if (!t)
-		return dva_fail(c, NULL, "out of memory");
-	size_t n = v ? v->nlist : m->nm;
+		return NULL;
+	if (!list)
+		n = m->nm;
 	for (size_t k = 0; k < n; k++) {
-		double jj = v ? v->list[k] : (double)k + 1;
-		if (jj < 1 || jj > (double)m->nm) {
-			dva_table_free(t);
-			return dva_fail(c, "range", "no mode %g: the model has modes 1 to %zu", jj, m->nm);
-		}
-		size_t j = (size_t)jj - 1;
+		size_t j = list ? (size_t)list[k] - 1 : k;
 		size_t r = dva_table_row(t);
 		double pm = dva_model_phimax(m, j);
 		dva_table_set(t, r, 0, "%zu", j + 1);
@@ -211,6 +203,22 @@ static int exec_modes(dva_ctx *c)
 		dva_table_num(t, r, 5, pm);
 		dva_table_num(t, r, 6, pm > 0 ? m->mass[j] / (pm * pm) : NAN);
 	}
+	return t;
+}
+
+static int exec_modes(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	const dva_model *m = c->s->model;
+	const dva_argval *v = dva_arg(c, "range");
+	for (size_t k = 0; v && k < v->nlist; k++)
+		if (v->list[k] < 1 || v->list[k] > (double)m->nm)
+			return dva_fail(c, "range", "no mode %g: the model has modes 1 to %zu", v->list[k],
+			                m->nm);
+	dva_table *t = dva_modes_table(m, v ? v->list : NULL, v ? v->nlist : 0);
+	if (!t)
+		return dva_fail(c, NULL, "out of memory");
 	dva_emit_table(c->s, t);
 	dva_table_free(t);
 	return 0;

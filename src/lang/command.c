@@ -270,11 +270,13 @@ static int value_fail(dva_err *e, long *bad, long ti, const char *fmt, ...)
 	__attribute__((format(printf, 4, 5)));
 static int value_fail(dva_err *e, long *bad, long ti, const char *fmt, ...)
 {
+	char buf[DVA_ERRLEN];
 	va_list ap;
 	va_start(ap, fmt);
-	if (e)
-		vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+	vsnprintf(buf, sizeof buf, fmt, ap);
 	va_end(ap);
+	if (e)
+		memcpy(e->msg, buf, sizeof buf);
 	*bad = ti;
 	return -1;
 }
@@ -681,11 +683,14 @@ const char *dva_str(const dva_ctx *c, const char *key, const char *dflt)
 
 int dva_fail(dva_ctx *c, const char *key, const char *fmt, ...)
 {
+	/* format into a copy first: callers often pass c->e->msg itself */
+	char buf[DVA_ERRLEN];
 	va_list ap;
 	va_start(ap, fmt);
-	if (c->e)
-		vsnprintf(c->e->msg, sizeof c->e->msg, fmt, ap);
+	vsnprintf(buf, sizeof buf, fmt, ap);
 	va_end(ap);
+	if (c->e)
+		memcpy(c->e->msg, buf, sizeof buf);
 	c->where = NULL;
 	if (key) {
 		const dva_argval *v = dva_arg(c, key);

@@ -54,6 +54,7 @@ void dva_session_free(dva_session *s)
 	free(s->model_cmds);
 	free(s->abs);
 	free_curves(s->curves, s->ncurves);
+	dva_table_free(s->last_table);
 	free(s);
 }
 
@@ -82,6 +83,11 @@ void dva_warn(dva_session *s, const char *fmt, ...)
 
 void dva_emit_table(dva_session *s, const dva_table *t)
 {
+	dva_table *copy = dva_table_copy(t);
+	if (copy) {
+		dva_table_free(s->last_table);
+		s->last_table = copy;
+	}
 	if (s->fe && s->fe->table)
 		s->fe->table(s->fe, s, t);
 }
@@ -308,6 +314,7 @@ int dva_session_snapshot(const dva_session *s, dva_snapshot *snap, dva_err *e)
 	c->model_cmds = NULL;
 	c->curves = NULL;
 	c->ncurves = 0;
+	c->last_table = NULL;
 	if (s->na) {
 		c->abs = malloc(s->na * sizeof *c->abs);
 		if (!c->abs)
@@ -357,8 +364,10 @@ void dva_session_rollback(dva_session *s, dva_snapshot *snap)
 	dva_frontend *fe = s->fe;
 	volatile sig_atomic_t *intr = s->interrupt;
 	int depth = s->depth, allow = s->allow_shell;
+	dva_table *last = s->last_table;
 	snapshot_drop(s);
 	*s = *c;
+	s->last_table = last;
 	s->fe = fe;
 	s->interrupt = intr;
 	s->depth = depth;
@@ -458,12 +467,13 @@ int dva_run_text(dva_session *s, const char *text, const char *file, const dva_r
 		/* show the caret under the lexical error too */
 		dva_script tmp = {.src = (char *)text, .first_line = 1};
 		dva_cmdline cl = {.file = file, .script = &tmp};
+		/* e.msg already carries FILE:LINE:COL: ; report adds it again */
+		char pre[600];
+		snprintf(pre, sizeof pre, "%s:%d:%d: ", file, line, col);
 		const char *msg = e.msg;
-		/* e.msg already carries FILE:LINE:COL: */
-		const char *p = strstr(msg, ": ");
-		for (int k = 0; k < 2 && p; k++)
-			p = strstr(p + 2, ": ");
-		report(s, &cl, line, col, p ? p + 2 : msg);
+		if (strncmp(msg, pre, strlen(pre)) == 0)
+			msg += strlen(pre);
+		report(s, &cl, line, col, msg);
 		return 1;
 	}
 	int failed = 0;

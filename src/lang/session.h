@@ -91,6 +91,9 @@ struct dva_session {
 	dva_frontend *fe;
 	volatile sig_atomic_t *interrupt;
 
+	/* the last table printed (export table); output history, outside transactions */
+	dva_table *last_table;
+
 	/* runner state */
 	int depth;                    /* nesting of `source` */
 	int quit;                     /* set by `quit` */

@@ -48,6 +48,20 @@ void dva_table_free(dva_table *t)
 	free(t);
 }
 
+dva_table *dva_table_copy(const dva_table *t)
+{
+	dva_table *c = dva_table_new(t->title, t->ncol, (const char *const *)t->head);
+	if (!c)
+		return NULL;
+	for (size_t r = 0; r < t->nrow; r++) {
+		size_t k = dva_table_row(c);
+		for (size_t j = 0; j < t->ncol; j++)
+			if (t->cell[r * t->ncol + j])
+				c->cell[k * c->ncol + j] = xstrdup(t->cell[r * t->ncol + j]);
+	}
+	return c;
+}
+
 size_t dva_table_row(dva_table *t)
 {
 	if (t->nrow == t->cap) {

@@ -18,6 +18,7 @@ typedef struct dva_table {
 
 dva_table *dva_table_new(const char *title, size_t ncol, const char *const *head);
 void dva_table_free(dva_table *t);
+dva_table *dva_table_copy(const dva_table *t);
 /* Appends a row; cells are printf-formatted one by one with dva_table_set. */
 size_t dva_table_row(dva_table *t);
 void dva_table_set(dva_table *t, size_t row, size_t col, const char *fmt, ...)

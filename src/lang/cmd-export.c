@@ -1,0 +1,133 @@
+/* Export commands: the frequency responses, the absorbers, the modes and the
+ * last printed table as CSV files, written atomically. */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../io/io.h"
+#include "cmdutil.h"
+
+typedef struct frf_data {
+	const double *f;
+	const double complex *bare, *dva;
+	size_t nf;
+} frf_data;
+
+static int write_frf(FILE *out, const void *data, dva_err *e)
+{
+	const frf_data *d = data;
+	(void)e;
+	fputs("freq_hz,bare_re,bare_im,bare_abs,dva_re,dva_im,dva_abs\n", out);
+	for (size_t i = 0; i < d->nf; i++)
+		fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", d->f[i], creal(d->bare[i]),
+		        cimag(d->bare[i]), cabs(d->bare[i]), creal(d->dva[i]), cimag(d->dva[i]),
+		        cabs(d->dva[i]));
+	return 0;
+}
+
+static int exec_frf(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	double *f;
+	size_t nf;
+	double complex *bare, *dv;
+	if (dva_session_curves(c->s, &f, &nf, &bare, &dv, c->e))
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	frf_data d = {f, bare, dv, nf};
+	const char *path = dva_str(c, "file", "");
+	int rc = dva_write_atomic(path, write_frf, &d, c->e);
+	free(f);
+	free(bare);
+	free(dv);
+	if (rc)
+		return dva_fail(c, "file", "%s", c->e->msg);
+	dva_out(c->s, "wrote %s (%zu frequencies, %s)\n", path, nf, dva_kind_name(c->s->kind));
+	return 0;
+}
+
+static const dva_argspec file_args[] = {
+	{.key = "file", .type = ARG_FILE, .flags = ARG_POSITIONAL | ARG_REQUIRED, .meta = "FILE.csv"},
+	{0},
+};
+
+const dva_cmd_entry cmd_export_frf_entry = {
+	.name = "export frf",
+	.summary = "write the bare and coupled responses as CSV",
+	.help = "Columns: freq_hz,bare_re,bare_im,bare_abs,dva_re,dva_im,dva_abs - the response of\n"
+	        "the structure without absorbers and with the active ones, in the current response\n"
+	        "kind, SI units, over the current grid.",
+	.args = file_args,
+	.exec = exec_frf,
+	.flags = CMD_NOJOURNAL,
+};
+
+static int write_table(FILE *out, const void *data, dva_err *e)
+{
+	(void)e;
+	dva_table_render(data, DVA_FMT_CSV, out);
+	return 0;
+}
+
+static int export_table(dva_ctx *c, dva_table *t)
+{
+	if (!t)
+		return dva_fail(c, NULL, "out of memory");
+	const char *path = dva_str(c, "file", "");
+	int rc = dva_write_atomic(path, write_table, t, c->e);
+	size_t n = t->nrow;
+	dva_table_free(t);
+	if (rc)
+		return dva_fail(c, "file", "%s", c->e->msg);
+	dva_out(c->s, "wrote %s (%zu rows)\n", path, n);
+	return 0;
+}
+
+static int exec_dvas(dva_ctx *c)
+{
+	return export_table(c, dva_absorbers_table(c->s));
+}
+
+const dva_cmd_entry cmd_export_dvas_entry = {
+	.name = "export dvas",
+	.summary = "write the absorbers as CSV (the columns of dva list)",
+	.help = "Columns: name,node,mass_kg,freq_hz,zeta,k,c,mode,mu,on,static_defl_mm.",
+	.args = file_args,
+	.exec = exec_dvas,
+	.flags = CMD_NOJOURNAL,
+};
+
+static int exec_modes(dva_ctx *c)
+{
+	if (dva_need_model(c))
+		return -1;
+	return export_table(c, dva_modes_table(c->s->model, NULL, 0));
+}
+
+const dva_cmd_entry cmd_export_modes_entry = {
+	.name = "export modes",
+	.summary = "write the modes table as CSV",
+	.help = "Columns: mode,freq_hz,modal_mass,zeta,antinode,phi_max,scaled_mass.",
+	.args = file_args,
+	.exec = exec_modes,
+	.flags = CMD_NOJOURNAL,
+};
+
+static int exec_table(dva_ctx *c)
+{
+	if (!c->s->last_table)
+		return dva_fail(c, NULL, "no table has been printed yet");
+	dva_table *t = dva_table_copy(c->s->last_table);
+	return export_table(c, t);
+}
+
+const dva_cmd_entry cmd_export_table_entry = {
+	.name = "export table",
+	.summary = "write the last printed table as CSV",
+	.help = "Writes the table the last command printed (peaks, a sweep, ...) as CSV.",
+	.args = file_args,
+	.exec = exec_table,
+	.flags = CMD_NOJOURNAL,
+};

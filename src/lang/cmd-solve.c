@@ -1,0 +1,187 @@
+/* Analysis commands: solve (band peak, mean and rms, bare against with
+ * absorbers) and peaks (every resonance peak in the band, refined off the
+ * grid, with the reduction against the bare structure's nearest peak). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../core/peaks.h"
+#include "cmdutil.h"
+
+typedef struct evalctx {
+	const dva_session *s;
+	const dva_excitation *x;
+	int bare;
+} evalctx;
+
+static int eval_at(void *data, double f, double complex *H, dva_err *e)
+{
+	const evalctx *c = data;
+	return dva_response_at(c->s->model, c->s->abs, c->bare ? 0 : c->s->na, c->x, c->s->solver, f,
+	                       H, e);
+}
+
+typedef struct curves {
+	double *f;
+	size_t nf;
+	double complex *bare, *dva;
+	double lo, hi;
+	dva_excitation x;
+} curves;
+
+static void curves_free(curves *c)
+{
+	free(c->f);
+	free(c->bare);
+	free(c->dva);
+}
+
+static int get_curves(dva_ctx *c, curves *k)
+{
+	memset(k, 0, sizeof *k);
+	if (dva_need_model(c))
+		return -1;
+	if (dva_session_excitation(c->s, &k->x, c->e) ||
+	    dva_session_curves(c->s, &k->f, &k->nf, &k->bare, &k->dva, c->e))
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	dva_session_band(c->s, k->f, k->nf, &k->lo, &k->hi);
+	const dva_argval *b = dva_arg(c, "band");
+	if (b) {
+		if (!(b->num[1] > b->num[0])) {
+			curves_free(k);
+			return dva_fail(c, "band", "HI must be above LO");
+		}
+		k->lo = b->num[0];
+		k->hi = b->num[1];
+	}
+	return 0;
+}
+
+static int exec_solve(dva_ctx *c)
+{
+	curves k;
+	if (get_curves(c, &k))
+		return -1;
+	evalctx eb = {c->s, &k.x, 1}, ed = {c->s, &k.x, 0};
+	dva_peak pb, pd;
+	double mb, md, rb, rd;
+	if (dva_peak_max(k.f, k.bare, k.nf, k.lo, k.hi, eval_at, &eb, &pb, c->e) ||
+	    dva_peak_max(k.f, k.dva, k.nf, k.lo, k.hi, eval_at, &ed, &pd, c->e) ||
+	    dva_band_stats(k.f, k.bare, k.nf, k.lo, k.hi, NULL, &mb, &rb, c->e) ||
+	    dva_band_stats(k.f, k.dva, k.nf, k.lo, k.hi, NULL, &md, &rd, c->e)) {
+		curves_free(&k);
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	}
+	char title[160];
+	snprintf(title, sizeof title, "%s, band %.6g .. %.6g Hz", dva_kind_name(c->s->kind), k.lo,
+	         k.hi);
+	static const char *const head[] = {"quantity", "bare", "dva", "change_pct"};
+	dva_table *t = dva_table_new(title, 4, head);
+	if (!t) {
+		curves_free(&k);
+		return dva_fail(c, NULL, "out of memory");
+	}
+	struct {
+		const char *name;
+		double b, d;
+		int pct;
+	} rows[] = {{"peak", pb.abs, pd.abs, 1},
+	            {"peak_freq_hz", pb.f, pd.f, 0},
+	            {"mean", mb, md, 1},
+	            {"rms", rb, rd, 1}};
+	for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+		size_t r = dva_table_row(t);
+		dva_table_set(t, r, 0, "%s", rows[i].name);
+		dva_table_num(t, r, 1, rows[i].b);
+		dva_table_num(t, r, 2, rows[i].d);
+		if (rows[i].pct && rows[i].b > 0)
+			dva_table_set(t, r, 3, "%.2f", 100 * (rows[i].d - rows[i].b) / rows[i].b);
+	}
+	dva_emit_table(c->s, t);
+	dva_table_free(t);
+	if (pb.edge || pd.edge)
+		dva_out(c->s, "note: the highest value sits on an edge of the band, not on a resonance\n");
+	curves_free(&k);
+	return 0;
+}
+
+static const dva_argspec solve_args[] = {
+	{.key = "band", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY, .nmin = 2, .nmax = 2,
+	 .meta = "LO HI"},
+	{0},
+};
+
+const dva_cmd_entry cmd_solve_entry = {
+	.name = "solve",
+	.summary = "peak, mean and rms in the band, bare against with absorbers",
+	.help = "Rows: peak (the highest |H| in the band, refined off the grid), peak_freq_hz,\n"
+	        "mean (the average |H| over the band's grid frequencies: the paper's Eq. 17) and\n"
+	        "rms; columns bare, dva (with the active absorbers) and change_pct.",
+	.args = solve_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = exec_solve,
+};
+
+static int exec_peaks(dva_ctx *c)
+{
+	curves k;
+	if (get_curves(c, &k))
+		return -1;
+	evalctx eb = {c->s, &k.x, 1}, ed = {c->s, &k.x, 0};
+	dva_peak *pb = NULL, *pd = NULL;
+	size_t nb = 0, nd = 0;
+	if (dva_peaks_find(k.f, k.bare, k.nf, k.lo, k.hi, eval_at, &eb, &pb, &nb, c->e) ||
+	    dva_peaks_find(k.f, k.dva, k.nf, k.lo, k.hi, eval_at, &ed, &pd, &nd, c->e)) {
+		free(pb);
+		curves_free(&k);
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	}
+	static const char *const head[] = {"freq_hz", "abs", "bare_abs", "reduction_pct",
+	                                   "bare_freq_hz"};
+	char title[160];
+	snprintf(title, sizeof title, "peaks of the %s, band %.6g .. %.6g Hz",
+	         dva_kind_name(c->s->kind), k.lo, k.hi);
+	dva_table *t = dva_table_new(title, 5, head);
+	if (!t) {
+		free(pb);
+		free(pd);
+		curves_free(&k);
+		return dva_fail(c, NULL, "out of memory");
+	}
+	for (size_t i = 0; i < nd; i++) {
+		/* the bare peak it came from: the nearest in log frequency */
+		long best = -1;
+		for (size_t q = 0; q < nb; q++)
+			if (best < 0 || fabs(log(pb[q].f / pd[i].f)) < fabs(log(pb[best].f / pd[i].f)))
+				best = (long)q;
+		size_t r = dva_table_row(t);
+		dva_table_num(t, r, 0, pd[i].f);
+		dva_table_num(t, r, 1, pd[i].abs);
+		if (best >= 0) {
+			dva_table_num(t, r, 2, pb[best].abs);
+			dva_table_set(t, r, 3, "%.2f", 100 * (1 - pd[i].abs / pb[best].abs));
+			dva_table_num(t, r, 4, pb[best].f);
+		}
+	}
+	dva_emit_table(c->s, t);
+	if (!nd)
+		dva_out(c->s, "no resonance peak in the band\n");
+	dva_table_free(t);
+	free(pb);
+	free(pd);
+	curves_free(&k);
+	return 0;
+}
+
+const dva_cmd_entry cmd_peaks_entry = {
+	.name = "peaks",
+	.summary = "the resonance peaks in the band, with the reduction against the bare structure",
+	.help = "Each local maximum of |H| with absorbers, highest first, refined between grid\n"
+	        "points (golden-section search) so that frequency and height do not depend on the\n"
+	        "grid. bare_abs and bare_freq_hz: the bare structure's peak nearest in frequency\n"
+	        "(the resonance it came from); reduction_pct = 100 (1 - abs / bare_abs).",
+	.args = solve_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = exec_peaks,
+};
