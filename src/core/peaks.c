@@ -49,6 +49,10 @@ static int refine(double a, double b, double xm, double ym, dva_eval_fn eval, vo
 		x = xm;
 		y = ym;
 	}
+	/* a search that climbs a million times above the grid has found a pole:
+	 * an undamped resonance, whose peak is infinite */
+	if (y > 1e6 * ym)
+		y = INFINITY;
 	*xo = x;
 	*yo = y;
 	return 0;

@@ -12,7 +12,7 @@
 
 typedef struct dva_peak {
 	double f;    /* Hz, refined */
-	double abs;  /* |H(f)| */
+	double abs;  /* |H(f)|; INFINITY at an undamped resonance (a pole) */
 	int edge;    /* the maximum sits on an end of the band (not a resonance) */
 } dva_peak;
 

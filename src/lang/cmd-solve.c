@@ -95,7 +95,9 @@ static int exec_solve(dva_ctx *c)
 		dva_table_set(t, r, 0, "%s", rows[i].name);
 		dva_table_num(t, r, 1, rows[i].b);
 		dva_table_num(t, r, 2, rows[i].d);
-		if (rows[i].pct && rows[i].b > 0)
+		if (rows[i].pct && isinf(rows[i].b) && isfinite(rows[i].d))
+			dva_table_set(t, r, 3, "%.2f", -100.0);
+		else if (rows[i].pct && rows[i].b > 0 && isfinite(rows[i].b))
 			dva_table_set(t, r, 3, "%.2f", 100 * (rows[i].d - rows[i].b) / rows[i].b);
 	}
 	dva_emit_table(c->s, t);
