@@ -102,6 +102,9 @@ MODES = [
 ]
 
 
+MODES.sort(key=lambda m: m[1])
+
+
 def label(ix, iy):
     return iy * len(XS) + ix + 1
 
