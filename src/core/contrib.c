@@ -88,6 +88,10 @@ int dva_contrib_at(const dva_model *m, const dva_absorber *a, size_t na, const d
 			dva_err_set(e, "the input motion cannot be prescribed at %g Hz", f_hz);
 			goto done;
 		}
+		if (x->kind == DVA_MOBILITY)
+			scale = I * w;
+		else if (x->kind == DVA_ACCELERANCE)
+			scale = -w * w;
 	} else if (x->kind == DVA_MOBILITY) {
 		scale = I * w;
 	} else if (x->kind == DVA_ACCELERANCE) {

@@ -337,6 +337,11 @@ int dva_dplan_response(const dva_dplan *p, size_t sc, const dva_dabs *a, size_t 
 			out = 0;
 			for (size_t q = 0; q < nin; q++)
 				out += Hc[0 * nS + 1 + q] * F[q];
+			/* output displacement per unit input displacement, in the kind asked for */
+			if (p->kind == DVA_MOBILITY)
+				out *= I * w;
+			else if (p->kind == DVA_ACCELERANCE)
+				out *= -w * w;
 		}
 		H[i] = out;
 	}
