@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include "io.h"
+#include "uff.h"
 
 /* One format. load reads path (and path2 when the format takes a second
  * file); write prints the whole model to f (dva_write_atomic does the file);

@@ -1,0 +1,148 @@
+/* Universal-file writers: a model as 164 + 2411 + one 55 per mode, and the
+ * bare and coupled responses as datasets 58 (complex double precision), in
+ * the fixed columns of the SDRL layouts so fixed-width readers take them. */
+#include "uff-int.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+
+/* Fortran D25.16: printf's E with a D. */
+static void put_d25(FILE *f, double v)
+{
+	char b[40];
+	snprintf(b, sizeof b, "%25.16E", v);
+	char *p = strchr(b, 'E');
+	if (p)
+		*p = 'D';
+	fputs(b, f);
+}
+
+static void put_164_si(FILE *f)
+{
+	fputs("    -1\n   164\n", f);
+	fprintf(f, "%10d%-20s%10d\n", 1, "SI: Meter (newton)", 2);
+	put_d25(f, 1);
+	put_d25(f, 1);
+	put_d25(f, 1);
+	fputc('\n', f);
+	put_d25(f, 273.15);
+	fputs("\n    -1\n", f);
+}
+
+int dva_uff_write(FILE *f, const dva_model *m, dva_err *e)
+{
+	if (!m || !m->nn || !m->nm)
+		return dva_err_set(e, "no model to write");
+	int dix = m->dof == 'x' ? 0 : m->dof == 'y' ? 1 : 2;
+	put_164_si(f);
+	fputs("    -1\n  2411\n", f);
+	for (size_t i = 0; i < m->nn; i++) {
+		const dva_node *n = &m->nodes[i];
+		fprintf(f, "%10ld%10d%10d%10d\n", n->label, 1, 1, 11);
+		put_d25(f, n->x);
+		put_d25(f, n->y);
+		put_d25(f, n->z);
+		fputc('\n', f);
+	}
+	fputs("    -1\n", f);
+	for (size_t j = 0; j < m->nm; j++) {
+		fputs("    -1\n    55\n", f);
+		fprintf(f, "%.80s\n", m->source[0] ? m->source : "dva model");
+		fprintf(f, "Mode %zu, shape in %c%s\n", j + 1, m->dof,
+		        m->mass_assumed ? " (modal mass assumed 1: shapes taken as mass-normalised)" : "");
+		fputs("Written by dva\nNONE\nNONE\n", f);
+		/* structural model, normal mode, 3 translations, displacement, real, 3 values */
+		fprintf(f, "%10d%10d%10d%10d%10d%10d\n", 1, 2, 2, 8, 2, 3);
+		fprintf(f, "%10d%10d%10d%10zu\n", 2, 4, 1, j + 1);
+		fprintf(f, "%13.5E%13.5E%13.5E%13.5E\n", m->freq[j], m->mass[j], m->zeta[j], 0.0);
+		for (size_t i = 0; i < m->nn; i++) {
+			double v[3] = {0, 0, 0};
+			v[dix] = m->phi[i * m->nm + j];
+			fprintf(f, "%10ld\n%13.5E%13.5E%13.5E\n", m->nodes[i].label, v[0], v[1], v[2]);
+		}
+		fputs("    -1\n", f);
+	}
+	return ferror(f) ? dva_err_set(e, "write failed") : 0;
+}
+
+static int write_model_cb(FILE *f, const void *data, dva_err *e)
+{
+	return dva_uff_write(f, data, e);
+}
+
+int dva_uff_write_model(const char *path, const dva_model *m, dva_err *e)
+{
+	return dva_write_atomic(path, write_model_cb, m, e);
+}
+
+typedef struct frf_job {
+	const double *f;
+	const double complex *bare, *dva;
+	size_t nf;
+	int ftype;          /* 4 FRF, 5 transmissibility */
+	int ntype, nlen;    /* numerator specific type and length exponent */
+	int dtype, dlen, dforce;
+	const char *kind;
+} frf_job;
+
+static void put_fn(FILE *f, const frf_job *j, const double complex *h, int id, const char *what)
+{
+	fputs("    -1\n    58\n", f);
+	fprintf(f, "%.80s\n", what);
+	fprintf(f, "%.80s\n", j->kind);
+	fputs("Written by dva\nNONE\nNONE\n", f);
+	fprintf(f, "%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", j->ftype, id, 1, 0, "NONE", 0, 0, "NONE", 0, 0);
+	/* complex double, uneven abscissa */
+	fprintf(f, "%10d%10zu%10d%13.5E%13.5E%13.5E\n", 6, j->nf, 0, 0.0, 0.0, 0.0);
+	fprintf(f, "%10d%5d%5d%5d %-20s %-20s\n", 18, 0, 0, 0, "Frequency", "Hz");
+	fprintf(f, "%10d%5d%5d%5d %-20s %-20s\n", j->ntype, j->nlen, 0, 0, "Response", "SI");
+	fprintf(f, "%10d%5d%5d%5d %-20s %-20s\n", j->dtype, j->dlen, j->dforce, 0, "Excitation", "SI");
+	fprintf(f, "%10d%5d%5d%5d %-20s %-20s\n", 0, 0, 0, 0, "NONE", "NONE");
+	for (size_t k = 0; k < j->nf; k++)
+		fprintf(f, "%13.5E%20.12E%20.12E\n", j->f[k], creal(h[k]), cimag(h[k]));
+	fputs("    -1\n", f);
+}
+
+static int write_frf_cb(FILE *f, const void *data, dva_err *e)
+{
+	const frf_job *j = data;
+	put_164_si(f);
+	if (j->bare)
+		put_fn(f, j, j->bare, 1, "dva: bare structure");
+	if (j->dva)
+		put_fn(f, j, j->dva, 2, "dva: with absorbers");
+	return ferror(f) ? dva_err_set(e, "write failed") : 0;
+}
+
+int dva_uff_write_frf(const char *path, const double *f, const double complex *bare, const double complex *dva,
+                      size_t nf, const char *kind, dva_err *e)
+{
+	frf_job j = {f, bare, dva, nf, 4, 8, 1, 13, 0, 1, kind ? kind : "receptance"};
+	if (!nf || (!bare && !dva))
+		return dva_err_set(e, "%s: no response to write", path);
+	for (size_t k = 0; k < nf; k++) {
+		if (!isfinite(f[k]) || (bare && !isfinite(creal(bare[k]) + cimag(bare[k]))) ||
+		    (dva && !isfinite(creal(dva[k]) + cimag(dva[k]))))
+			return dva_err_set(e, "%s: the response has a value that is not finite at point %zu", path, k + 1);
+	}
+	if (!strcasecmp(j.kind, "receptance") || !strcasecmp(j.kind, "displacement") || !strcasecmp(j.kind, "compliance"))
+		j.ntype = 8;
+	else if (!strcasecmp(j.kind, "mobility") || !strcasecmp(j.kind, "velocity"))
+		j.ntype = 11;
+	else if (!strcasecmp(j.kind, "accelerance") || !strcasecmp(j.kind, "inertance") ||
+	         !strcasecmp(j.kind, "acceleration"))
+		j.ntype = 12;
+	else if (!strcasecmp(j.kind, "transmissibility")) {
+		/* acceleration over acceleration */
+		j.ftype = 5;
+		j.ntype = 12;
+		j.dtype = 12;
+		j.dlen = 1;
+		j.dforce = 0;
+	} else
+		return dva_err_set(e, "%s: unknown response kind '%s' (receptance, mobility, accelerance, transmissibility)",
+		                   path, j.kind);
+	return dva_write_atomic(path, write_frf_cb, &j, e);
+}

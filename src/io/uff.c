@@ -1,0 +1,1300 @@
+/* The universal-file model reader: a dataset dispatcher over a memory image
+ * of the file (mmap), nodes (15, 2411), units (164), mode shapes (55, 2414;
+ * complex modes turned into real normal modes), elements and trace lines
+ * (2412, 82). Everything is built aside and handed over only when the whole
+ * file read cleanly, so an error leaves nothing half-loaded. */
+#include "uff.h"
+#include "uff-int.h"
+
+#include <complex.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* ---- files in memory ---- */
+
+int uff_map(const char *path, uff_file *f, dva_err *e)
+{
+	memset(f, 0, sizeof *f);
+	int fd = open(path, O_RDONLY);
+	if (fd < 0)
+		return dva_err_set(e, "%s: cannot open: %s", path, strerror(errno));
+	struct stat st;
+	if (fstat(fd, &st) != 0) {
+		close(fd);
+		return dva_err_set(e, "%s: %s", path, strerror(errno));
+	}
+	if (S_ISREG(st.st_mode) && st.st_size > 0) {
+		void *p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE, fd, 0);
+		if (p != MAP_FAILED) {
+			madvise(p, (size_t)st.st_size, MADV_SEQUENTIAL);
+			f->buf = p;
+			f->len = (size_t)st.st_size;
+			f->mapped = 1;
+			close(fd);
+			return 0;
+		}
+	}
+	/* not a regular file (a pipe) or mmap refused: read it all */
+	size_t cap = 1 << 16, n = 0;
+	char *b = malloc(cap);
+	for (;;) {
+		if (!b) {
+			close(fd);
+			return dva_err_set(e, "%s: out of memory", path);
+		}
+		ssize_t r = read(fd, b + n, cap - n);
+		if (r < 0) {
+			if (errno == EINTR)
+				continue;
+			free(b);
+			close(fd);
+			return dva_err_set(e, "%s: read failed: %s", path, strerror(errno));
+		}
+		if (r == 0)
+			break;
+		n += (size_t)r;
+		if (n == cap) {
+			char *nb = realloc(b, cap *= 2);
+			if (!nb)
+				free(b);
+			b = nb;
+		}
+	}
+	close(fd);
+	f->buf = b;
+	f->len = n;
+	return 0;
+}
+
+void uff_unmap(uff_file *f)
+{
+	if (f->mapped)
+		munmap((void *)f->buf, f->len);
+	else
+		free((void *)f->buf);
+	memset(f, 0, sizeof *f);
+}
+
+/* ---- growable arrays ---- */
+
+int uff_grow(void **p, size_t *cap, size_t need, size_t size, dva_err *e)
+{
+	if (need <= *cap)
+		return 0;
+	size_t nc = *cap ? *cap : 16;
+	while (nc < need)
+		nc *= 2;
+	void *q = realloc(*p, nc * size);
+	if (!q)
+		return dva_err_set(e, "out of memory (%zu x %zu bytes)", nc, size);
+	*p = q;
+	*cap = nc;
+	return 0;
+}
+
+/* ---- units (164) ---- */
+
+void uff_units_init(uff_units *u)
+{
+	u->length = u->force = u->temp = 1;
+	u->temp_offset = 0;
+	u->given = 0;
+}
+
+int uff_read_164(uff_cur *c, uff_units *u, dva_err *e)
+{
+	double v[4];
+	if (uff_need(c, "the units code and name (dataset 164 record 1)", e))
+		return -1;
+	if (uff_is_delim(c))
+		return uff_fail(c, e, "expected the units code (dataset 164 record 1), found the end of the dataset");
+	if (uff_reals(c, v, 3, "the length, force and temperature factors (dataset 164 record 2)", e) ||
+	    uff_reals(c, v + 3, 1, "the temperature offset (dataset 164 record 3)", e))
+		return -1;
+	for (int i = 0; i < 3; i++)
+		if (!(v[i] > 0))
+			return uff_fail(c, e, "expected positive unit factors, found %g", v[i]);
+	u->length = v[0];
+	u->force = v[1];
+	u->temp = v[2];
+	u->temp_offset = v[3];
+	u->given = 1;
+	return uff_end(c, "164", e);
+}
+
+/* The line after a dataset's data must close it. */
+int uff_end(uff_cur *c, const char *ds, dva_err *e)
+{
+	do {
+		if (!uff_next(c)) {
+			c->line++;
+			return uff_fail(c, e, "expected -1 (end of dataset %s), found the end of the file", ds);
+		}
+	} while (c->ls == c->le);
+	if (!uff_is_delim(c))
+		return uff_fail(c, e, "expected -1 (end of dataset %s), found more data", ds);
+	return 0;
+}
+
+/* Dataset header line "    58" or "    58b ..." (the line after -1). */
+int uff_header(uff_cur *c, long *num, int *binary, long bh[4], dva_err *e)
+{
+	const char *s = c->ls, *t;
+	while (s < c->le && *s == ' ')
+		s++;
+	long v = 0;
+	for (t = s; t < c->le && *t >= '0' && *t <= '9' && v < 100000000; t++)
+		v = v * 10 + (*t - '0');
+	if (t == s)
+		return uff_fail(c, e, "expected a dataset number after -1");
+	*num = v;
+	*binary = 0;
+	if (t < c->le && (*t == 'b' || *t == 'B')) {
+		*binary = 1;
+		/* byte order, float format, ASCII lines, bytes (I6,I6,I12,I12) */
+		uff_cur h = *c;
+		h.ls = t + 1;
+		long w[8];
+		int n = uff_line_ints(&h, w, 8, e);
+		if (n < 0)
+			return -1;
+		if (n < 4)
+			return uff_fail(c, e, "expected byte order, number format, line and byte counts after %ldb", v);
+		for (int i = 0; i < 4; i++)
+			bh[i] = w[i];
+		if (bh[2] < 0 || bh[3] < 0)
+			return uff_fail(c, e, "expected non-negative line and byte counts after %ldb", v);
+	} else {
+		for (; t < c->le; t++)
+			if (*t != ' ' && *t != '\t')
+				return uff_fail(c, e, "expected a dataset number after -1");
+	}
+	return 0;
+}
+
+/* Skips a binary dataset by its counts: ASCII lines, then the bytes, then
+ * the closing -1 (one stray end of line before it is allowed). */
+int uff_skip_binary(uff_cur *c, long num, const long bh[4], dva_err *e)
+{
+	for (long i = 0; i < bh[2]; i++)
+		if (uff_need(c, "a header line of the binary dataset", e))
+			return -1;
+	if ((size_t)(c->end - c->p) < (size_t)bh[3])
+		return uff_fail(c, e, "expected %ld bytes of binary data, found %zu before the end of the file", bh[3],
+		                (size_t)(c->end - c->p));
+	c->p += bh[3];
+	char ds[16];
+	snprintf(ds, sizeof ds, "%ldb", num);
+	return uff_end(c, ds, e);
+}
+
+/* ---- notes ---- */
+
+void uff_note(const dva_load_opts *o, const char *fmt, ...)
+{
+	if (!o || !o->warn)
+		return;
+	char msg[DVA_ERRLEN];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	o->warn(o->progress_data, msg);
+}
+
+/* ---- the model being built ---- */
+
+typedef struct mode_acc {
+	double f, mass, zeta;
+	int mass_missing;
+	size_t n;
+	long *labels;    /* n; shared with the previous mode when equal */
+	int shared;
+	double *val;     /* n values of the chosen DOF */
+	const char *file;
+	long line;
+} mode_acc;
+
+typedef struct acc {
+	const dva_load_opts *o;
+	int dof_ix;
+	uff_units u;
+	/* nodes */
+	dva_node *nodes;
+	size_t nn, capn;
+	/* modes */
+	mode_acc *modes;
+	size_t nm, capm;
+	long seen;
+	/* mesh */
+	int *el_type;
+	size_t nel, capel, *el_start, cap_els;
+	long *el_nodes;
+	size_t nel_nodes, cap_eln;
+	size_t ntr, captr, cap_trs;
+	size_t *tr_start;
+	char (*tr_name)[81];
+	size_t captn;
+	long *tr_nodes;
+	size_t ntr_nodes, cap_trn;
+	/* skipped datasets, for one note per number */
+	long skip_num[32];
+	long skip_cnt[32];
+	int nskip;
+	/* progress */
+	size_t done, total;
+	double last;
+	/* a mode's values in progress */
+	long *lab;
+	size_t caplab;
+	double *tmp;
+	size_t captmp;
+} acc;
+
+static void acc_free(acc *a)
+{
+	free(a->nodes);
+	for (size_t j = 0; j < a->nm; j++) {
+		if (!a->modes[j].shared)
+			free(a->modes[j].labels);
+		free(a->modes[j].val);
+	}
+	free(a->modes);
+	free(a->el_type);
+	free(a->el_start);
+	free(a->el_nodes);
+	free(a->tr_start);
+	free(a->tr_name);
+	free(a->tr_nodes);
+	free(a->lab);
+	free(a->tmp);
+}
+
+static int progress(acc *a, const uff_cur *c, dva_err *e)
+{
+	const dva_load_opts *o = a->o;
+	if (o->cancel && *o->cancel)
+		return uff_fail(c, e, "load cancelled");
+	if (o->progress && a->total) {
+		double fr = (double)(a->done + (size_t)(c->p - c->base)) / (double)a->total;
+		if (fr - a->last >= 0.01 || fr >= 1) {
+			a->last = fr;
+			o->progress(o->progress_data, fr > 1 ? 1 : fr);
+		}
+	}
+	return 0;
+}
+
+static double length_factor(const acc *a)
+{
+	/* coordinates in metres: divide by the 164 factor, or multiply by the
+	 * caller's unit when the file gives none */
+	if (a->u.given)
+		return 1 / a->u.length;
+	return a->o->length_unit > 0 ? a->o->length_unit : 1;
+}
+
+static int add_node(acc *a, const uff_cur *c, double label, double x, double y, double z, dva_err *e)
+{
+	if (label != floor(label) || fabs(label) > 9e15)
+		return uff_fail(c, e, "expected an integer node label, found %g", label);
+	if (uff_grow((void **)&a->nodes, &a->capn, a->nn + 1, sizeof *a->nodes, e))
+		return -1;
+	double s = length_factor(a);
+	a->nodes[a->nn++] = (dva_node){(long)label, x * s, y * s, z * s};
+	return 0;
+}
+
+static int read_15(acc *a, uff_cur *c, dva_err *e)
+{
+	for (;;) {
+		if (uff_need(c, "a node line or -1 (dataset 15)", e))
+			return -1;
+		if (uff_is_delim(c))
+			return 0;
+		if (c->ls == c->le)
+			continue;
+		double v[7];
+		int n = uff_line_reals(c, v, 7, e);
+		if (n < 0)
+			return -1;
+		if (n != 7)
+			return uff_fail(c, e, "expected 4 integers and 3 coordinates (dataset 15), found %d fields", n);
+		if (add_node(a, c, v[0], v[4], v[5], v[6], e))
+			return -1;
+	}
+}
+
+static int read_2411(acc *a, uff_cur *c, dva_err *e)
+{
+	for (;;) {
+		if (uff_need(c, "a node record or -1 (dataset 2411)", e))
+			return -1;
+		if (uff_is_delim(c))
+			return 0;
+		long h[4];
+		int n = uff_line_ints(c, h, 4, e);
+		if (n < 0)
+			return -1;
+		if (n < 1)
+			return uff_fail(c, e, "expected a node label (dataset 2411 record 1)");
+		double v[3];
+		if (uff_reals(c, v, 3, "3 node coordinates (dataset 2411 record 2)", e))
+			return -1;
+		if (add_node(a, c, (double)h[0], v[0], v[1], v[2], e))
+			return -1;
+	}
+}
+
+/* 2412 beam-like elements carry an orientation record before their nodes. */
+static int is_beam(long t)
+{
+	return t == 11 || t == 21 || t == 22 || t == 23 || t == 24 || t == 31 || t == 32;
+}
+
+static int read_ints_n(uff_cur *c, long *v, size_t n, const char *what, dva_err *e)
+{
+	size_t k = 0;
+	while (k < n) {
+		if (uff_need(c, what, e))
+			return -1;
+		if (uff_is_delim(c))
+			return uff_fail(c, e, "expected %s (%zu of %zu), found the end of the dataset", what, k, n);
+		size_t want = n - k;
+		int got = uff_line_ints(c, v + k, want > 8 ? 8 : (int)want, e);
+		if (got < 0)
+			return -1;
+		if (got == 0)
+			return uff_fail(c, e, "expected %s, found a blank line", what);
+		k += (size_t)got;
+	}
+	return 0;
+}
+
+static int read_2412(acc *a, uff_cur *c, dva_err *e)
+{
+	for (;;) {
+		if (uff_need(c, "an element record or -1 (dataset 2412)", e))
+			return -1;
+		if (uff_is_delim(c))
+			return 0;
+		long h[6];
+		int n = uff_line_ints(c, h, 6, e);
+		if (n < 0)
+			return -1;
+		if (n < 6)
+			return uff_fail(c, e, "expected 6 integers (dataset 2412 record 1), found %d", n);
+		if (h[5] < 0 || h[5] > 10000)
+			return uff_fail(c, e, "expected a node count of 0..10000, found %ld", h[5]);
+		if (is_beam(h[1])) {
+			long b[3];
+			if (read_ints_n(c, b, 3, "beam orientation and cross sections (dataset 2412 record 2)", e))
+				return -1;
+		}
+		if (uff_grow((void **)&a->el_type, &a->capel, a->nel + 1, sizeof *a->el_type, e) ||
+		    uff_grow((void **)&a->el_start, &a->cap_els, a->nel + 2, sizeof *a->el_start, e) ||
+		    uff_grow((void **)&a->el_nodes, &a->cap_eln, a->nel_nodes + (size_t)h[5] + 1,
+		             sizeof *a->el_nodes, e))
+			return -1;
+		if (read_ints_n(c, a->el_nodes + a->nel_nodes, (size_t)h[5], "element node labels (dataset 2412)", e))
+			return -1;
+		a->el_type[a->nel] = (int)h[1];
+		a->el_start[a->nel] = a->nel_nodes;
+		a->nel_nodes += (size_t)h[5];
+		a->nel++;
+		a->el_start[a->nel] = a->nel_nodes;
+	}
+}
+
+static int read_82(acc *a, uff_cur *c, dva_err *e)
+{
+	long h[3];
+	if (uff_need(c, "trace line number, node count and colour (dataset 82 record 1)", e))
+		return -1;
+	int n = uff_line_ints(c, h, 3, e);
+	if (n < 0)
+		return -1;
+	if (n < 2 || h[1] < 0 || h[1] > 1000000)
+		return uff_fail(c, e, "expected trace line number and node count (dataset 82 record 1)");
+	if (uff_need(c, "the trace line name (dataset 82 record 2)", e))
+		return -1;
+	if (uff_grow((void **)&a->tr_start, &a->cap_trs, a->ntr + 2, sizeof *a->tr_start, e) ||
+	    uff_grow((void **)&a->tr_name, &a->captn, a->ntr + 1, sizeof *a->tr_name, e) ||
+	    uff_grow((void **)&a->tr_nodes, &a->cap_trn, a->ntr_nodes + (size_t)h[1] + 1, sizeof *a->tr_nodes, e))
+		return -1;
+	uff_col_text(c, 0, 80, a->tr_name[a->ntr], sizeof a->tr_name[a->ntr]);
+	if (read_ints_n(c, a->tr_nodes + a->ntr_nodes, (size_t)h[1], "trace line node labels (dataset 82 record 3)", e))
+		return -1;
+	a->tr_start[a->ntr] = a->ntr_nodes;
+	a->ntr_nodes += (size_t)h[1];
+	a->ntr++;
+	a->tr_start[a->ntr] = a->ntr_nodes;
+	/* writers pad the last line of labels with zeros beyond the count */
+	for (;;) {
+		if (uff_need(c, "-1 (end of dataset 82)", e))
+			return -1;
+		if (uff_is_delim(c))
+			return 0;
+		long z[8];
+		int k = uff_line_ints(c, z, 8, e);
+		if (k < 0)
+			return -1;
+		for (int i = 0; i < k; i++)
+			if (z[i] != 0)
+				return uff_fail(c, e, "expected -1 (end of dataset 82: %ld nodes declared), found more node labels",
+				                h[1]);
+	}
+}
+
+/* ---- mode shapes (55, 2414) ---- */
+
+typedef struct mode_head {
+	int complex_mode;   /* analysis type 3 (or 7): eigenvalue and modal A given */
+	double f, mass, visc, hyst;
+	double complex lambda, modal_a;
+	int cplx_data;      /* values are (re, im) pairs */
+	int nval;           /* values per node in the dataset (data characteristic) */
+	int dof_ix;         /* index of the chosen DOF among them */
+	long line;
+	const char *ds;
+} mode_head;
+
+/* A line holding one integer: a node number, not values. */
+static int label_line(const uff_cur *c)
+{
+	const char *s = c->ls;
+	while (s < c->le && *s == ' ')
+		s++;
+	if (s < c->le && (*s == '-' || *s == '+'))
+		s++;
+	const char *d = s;
+	while (s < c->le && *s >= '0' && *s <= '9')
+		s++;
+	while (s < c->le && (*s == ' ' || *s == '\t'))
+		s++;
+	return s > d && s == c->le;
+}
+
+/* The per values of one node (record 10), over as many lines as it takes;
+ * running into the next node number or the -1 is a count mismatch. */
+static int node_values(uff_cur *c, double *v, int per, long lab, dva_err *e)
+{
+	int k = 0;
+	while (k < per) {
+		uff_cur prev = *c;
+		if (uff_need(c, "the values at a node", e))
+			return -1;
+		if (k > 0 && (uff_is_delim(c) || label_line(c)))
+			return uff_fail(&prev, e, "expected %d values at node %ld, found %d", per, lab, k);
+		double more[64];
+		int got = uff_line_reals(c, more, 64, e);
+		if (got < 0)
+			return -1;
+		if (got > per - k)
+			return uff_fail(c, e, "expected %d values at node %ld, found more than the %d values declared", per, lab,
+			                per);
+		memcpy(v + k, more, (size_t)got * sizeof *v);
+		if (got == 0)
+			return uff_fail(c, e, "expected %d values at node %ld, found %s", per, lab,
+			                uff_is_delim(c) ? "the end of the dataset" : "a blank line");
+		k += got;
+	}
+	return 0;
+}
+
+/* Reads the node records (label line, values) of a mode up to the -1 and
+ * keeps the chosen DOF. */
+static int read_mode_values(acc *a, uff_cur *c, mode_head *h, size_t *n_out, double *srr, double *sii,
+                            double *sri, dva_err *e)
+{
+	size_t n = 0;
+	int per = h->nval * (h->cplx_data ? 2 : 1);
+	double v[64];
+	*srr = *sii = *sri = 0;
+	for (;;) {
+		if (uff_need(c, "a node number or -1", e))
+			return -1;
+		if (uff_is_delim(c))
+			break;
+		long lab;
+		const char *s = c->ls;
+		while (s < c->le && *s == ' ')
+			s++;
+		if (s == c->le)
+			return uff_fail(c, e, "expected a node number (dataset %s), found a blank line", h->ds);
+		if (uff_col_int(c, 0, (int)(c->le - c->ls), &lab, e))
+			return -1;
+		if (node_values(c, v, per, lab, e))
+			return -1;
+		if (uff_grow((void **)&a->lab, &a->caplab, n + 1, sizeof *a->lab, e) ||
+		    uff_grow((void **)&a->tmp, &a->captmp, 2 * n + 2, sizeof *a->tmp, e))
+			return -1;
+		a->lab[n] = lab;
+		if (h->cplx_data) {
+			for (int k = 0; k < h->nval; k++) {
+				double re = v[2 * k], im = v[2 * k + 1];
+				*srr += re * re;
+				*sii += im * im;
+				*sri += re * im;
+			}
+			a->tmp[2 * n] = v[2 * h->dof_ix];
+			a->tmp[2 * n + 1] = v[2 * h->dof_ix + 1];
+		} else
+			a->tmp[n] = v[h->dof_ix];
+		n++;
+		if ((n & 4095) == 0 && progress(a, c, e))
+			return -1;
+	}
+	*n_out = n;
+	return 0;
+}
+
+/* Keeps a mode read into a->lab / a->tmp. Complex modes become real normal
+ * modes: the shape is turned by the angle that makes it most nearly real
+ * (the principal axis of its values in the complex plane, over every DOF
+ * read), psi = phi e^{i theta}; the pole pair lambda = -zeta w_n + i w_d
+ * gives w_n = |lambda|, zeta = -Re(lambda) / |lambda|; and matching the
+ * residue psi psi^T / A of the pole to the normal-mode residue
+ * phi phi^T / (2 i w_d M) gives M = A e^{-2 i theta} / (2 i w_d). */
+static int keep_mode(acc *a, const uff_cur *c, const mode_head *h, size_t n, double srr, double sii,
+                     double sri, dva_err *e)
+{
+	mode_acc m = {0};
+	m.line = h->line;
+	m.file = c->name;
+	m.n = n;
+	double theta = 0;
+	if (h->complex_mode) {
+		double complex lam = h->lambda, A = h->modal_a;
+		if (cimag(lam) < 0) {
+			/* the conjugate pole was written: use the one with w_d > 0 */
+			lam = conj(lam);
+			A = conj(A);
+			for (size_t i = 0; i < n; i++)
+				a->tmp[2 * i + 1] = -a->tmp[2 * i + 1];
+			sri = -sri;
+		}
+		double wn = cabs(lam), wd = cimag(lam);
+		if (!(wn > 0) || !(wd > 0)) {
+			uff_note(a->o, "%s:%ld: complex mode with eigenvalue %g%+gi is not an oscillating mode: skipped",
+			         c->name, h->line, creal(h->lambda), cimag(h->lambda));
+			return 0;
+		}
+		theta = 0.5 * atan2(2 * sri, srr - sii);
+		m.f = wn / (2 * M_PI);
+		m.zeta = -creal(lam) / wn;
+		if (m.zeta < 0) {
+			uff_note(a->o, "%s:%ld: complex mode with a positive real part of the eigenvalue (unstable): damping taken as 0",
+			         c->name, h->line);
+			m.zeta = 0;
+		}
+		if (cabs(A) == 0) {
+			m.mass_missing = 1;
+		} else {
+			double complex M = A * cexp(-2 * I * theta) / (2 * I * wd);
+			m.mass = creal(M);
+			if (m.mass < 0) {
+				/* a modal A of the opposite sign convention */
+				uff_note(a->o, "%s:%ld: complex mode: modal A gives a negative modal mass (%g): its magnitude is used",
+				         c->name, h->line, m.mass);
+				m.mass = -m.mass;
+			}
+			if (fabs(cimag(M)) > 0.1 * fabs(creal(M)))
+				uff_note(a->o, "%s:%ld: complex mode far from a normal mode (modal mass %g%+gi): real part kept",
+				         c->name, h->line, creal(M), cimag(M));
+		}
+		double cr = cos(theta), sr = sin(theta);
+		double res_im = 0, res_re = 0;
+		for (size_t i = 0; i < n; i++) {
+			double re = a->tmp[2 * i], im = a->tmp[2 * i + 1];
+			/* Re((re + i im) e^{-i theta}) */
+			double x = re * cr + im * sr, y = im * cr - re * sr;
+			a->tmp[i] = x;
+			res_re += x * x;
+			res_im += y * y;
+		}
+		if (res_im > 0.01 * res_re && res_re > 0)
+			uff_note(a->o, "%s:%ld: complex mode shape not close to real (%.0f%% of it imaginary after rotation)",
+			         c->name, h->line, 100 * sqrt(res_im / (res_re + res_im)));
+	} else {
+		if (h->cplx_data) {
+			/* a normal mode written as complex data (test software does this
+			 * for operating shapes): keep the real part, say what was dropped */
+			double re2 = 0, im2 = 0;
+			for (size_t i = 0; i < n; i++) {
+				re2 += a->tmp[2 * i] * a->tmp[2 * i];
+				im2 += a->tmp[2 * i + 1] * a->tmp[2 * i + 1];
+				a->tmp[i] = a->tmp[2 * i];
+			}
+			uff_note(a->o, "%s:%ld: normal mode with complex values: real part used (%.0f%% of the shape was imaginary)",
+			         c->name, h->line, re2 + im2 > 0 ? 100 * sqrt(im2 / (re2 + im2)) : 0.0);
+		}
+		m.f = h->f;
+		m.mass = h->mass;
+		m.mass_missing = !(h->mass > 0);
+		if (h->mass < 0)
+			return uff_fail(c, e, "expected a modal mass >= 0 (mode of dataset %s at line %ld), found %g", h->ds,
+			                h->line, h->mass);
+		if (h->visc < 0 || h->hyst < 0)
+			return uff_fail(c, e, "expected damping ratios >= 0 (mode at line %ld), found %g and %g", h->line,
+			                h->visc, h->hyst);
+		/* hysteretic damping as the viscous ratio with the same loss at resonance */
+		m.zeta = h->visc + h->hyst / 2;
+		if (!(m.f > 0)) {
+			uff_note(a->o, "%s:%ld: mode with frequency %g Hz (rigid body) skipped", c->name, h->line, m.f);
+			return 0;
+		}
+	}
+	if (m.mass_missing)
+		m.mass = 1;
+	else
+		m.mass *= a->u.length / a->u.force; /* file mass unit -> kg */
+	if (n == 0)
+		return uff_fail(c, e, "expected node values for the mode of line %ld, found none", h->line);
+	m.val = malloc(n * sizeof *m.val);
+	if (!m.val)
+		return dva_err_set(e, "out of memory");
+	memcpy(m.val, a->tmp, n * sizeof *m.val);
+	if (m.mass_missing && a->u.given) {
+		/* mass-normalised shapes carry 1/sqrt(mass unit) */
+		double s = sqrt(a->u.force / a->u.length);
+		for (size_t i = 0; i < n; i++)
+			m.val[i] *= s;
+	}
+	mode_acc *prev = a->nm ? &a->modes[a->nm - 1] : NULL;
+	if (prev && prev->n == n && !memcmp(prev->labels, a->lab, n * sizeof *a->lab)) {
+		m.labels = prev->labels;
+		m.shared = 1;
+	} else {
+		m.labels = malloc(n * sizeof *m.labels);
+		if (!m.labels) {
+			free(m.val);
+			return dva_err_set(e, "out of memory");
+		}
+		memcpy(m.labels, a->lab, n * sizeof *m.labels);
+	}
+	if (uff_grow((void **)&a->modes, &a->capm, a->nm + 1, sizeof *a->modes, e)) {
+		free(m.val);
+		if (!m.shared)
+			free(m.labels);
+		return -1;
+	}
+	a->modes[a->nm++] = m;
+	return 0;
+}
+
+/* Is the next mode in the mode range? Counts it. */
+static int mode_wanted(acc *a)
+{
+	long k = ++a->seen;
+	const dva_load_opts *o = a->o;
+	if (o->mode_lo && k < o->mode_lo)
+		return 0;
+	if (o->mode_hi && k > o->mode_hi)
+		return 0;
+	return 1;
+}
+
+static int values_per_node(const uff_cur *c, long ch, long nvaldc, mode_head *h, int dof_ix, dva_err *e)
+{
+	/* data characteristic: 1 scalar, 2 three translations, 3 translations and rotations */
+	long need = ch == 1 ? 1 : ch == 2 ? 3 : 6;
+	if (nvaldc <= 0)
+		nvaldc = need;
+	if (nvaldc < need || nvaldc > 30)
+		return uff_fail(c, e, "expected %ld values per node for data characteristic %ld, found %ld", need, ch,
+		                nvaldc);
+	h->nval = (int)nvaldc;
+	h->dof_ix = ch == 1 ? 0 : dof_ix;
+	return 0;
+}
+
+static int skip_rest(acc *a, uff_cur *c, const char *why, long line)
+{
+	uff_note(a->o, "%s:%ld: %s: skipped", c->name, line, why);
+	return uff_skip_dataset(c) < 0 ? -1 : 0;
+}
+
+static const char *analysis_name(long t)
+{
+	switch (t) {
+	case 0: return "unknown analysis";
+	case 1: return "static";
+	case 2: return "normal mode";
+	case 3: return "complex eigenvalue";
+	case 4: return "transient";
+	case 5: return "frequency response";
+	case 6: return "buckling";
+	case 7: return "complex eigenvalue (second order)";
+	default: return "analysis";
+	}
+}
+
+static int read_55(acc *a, uff_cur *c, dva_err *e)
+{
+	mode_head h = {0};
+	h.ds = "55";
+	h.line = c->line - 1;
+	for (int i = 0; i < 5; i++) {
+		if (uff_need(c, "an ID line (dataset 55 records 1-5)", e))
+			return -1;
+		if (uff_is_delim(c))
+			return uff_fail(c, e, "expected an ID line (dataset 55 records 1-5), found the end of the dataset");
+	}
+	long r6[6], r7[4];
+	if (read_ints_n(c, r6, 6, "model type, analysis type, data characteristic, specific type, data type, values per node (dataset 55 record 6)", e))
+		return -1;
+	if (read_ints_n(c, r7, 4, "number of integers, number of reals, load case, mode (dataset 55 record 7)", e))
+		return -1;
+	long nint = r7[0], nreal = r7[1];
+	if (nint < 2 || nint > 10 || nreal < 0 || nreal > 12)
+		return uff_fail(c, e, "expected 2..10 integers and 0..12 reals in record 7, found %ld and %ld", nint, nreal);
+	if (nint > 4) {
+		long extra[8];
+		if (read_ints_n(c, extra, (size_t)(nint - 4), "integers of record 7", e))
+			return -1;
+	}
+	double r8[12] = {0};
+	if (nreal && uff_reals(c, r8, (size_t)nreal, "the reals of dataset 55 record 8", e))
+		return -1;
+	long at = r6[1];
+	if (at != 2 && at != 3 && at != 7) {
+		char why[96];
+		snprintf(why, sizeof why, "dataset 55 of %s data", analysis_name(at));
+		return skip_rest(a, c, why, h.line);
+	}
+	if (r6[2] < 1 || r6[2] > 3) {
+		char why[96];
+		snprintf(why, sizeof why, "dataset 55 with data characteristic %ld (not nodal displacements)", r6[2]);
+		return skip_rest(a, c, why, h.line);
+	}
+	if (r6[4] != 2 && r6[4] != 5 && r6[4] != 4 && r6[4] != 6)
+		return uff_fail(c, e, "expected data type 2 (real) or 5 (complex) in record 6, found %ld", r6[4]);
+	h.cplx_data = r6[4] == 5 || r6[4] == 6;
+	if (values_per_node(c, r6[2], r6[5], &h, a->dof_ix, e))
+		return -1;
+	if (at == 2) {
+		if (nreal < 1)
+			return uff_fail(c, e, "expected the frequency in record 8 of a normal mode");
+		h.f = r8[0];
+		h.mass = nreal > 1 ? r8[1] : 0;
+		h.visc = nreal > 2 ? r8[2] : 0;
+		h.hyst = nreal > 3 ? r8[3] : 0;
+	} else {
+		if (nreal < 4)
+			return uff_fail(c, e, "expected the eigenvalue and modal A in record 8 of a complex mode (4 reals), found %ld",
+			                nreal);
+		h.complex_mode = 1;
+		h.lambda = r8[0] + I * r8[1];
+		h.modal_a = r8[2] + I * r8[3];
+		if (!h.cplx_data)
+			return uff_fail(c, e, "expected complex data (type 5) for a complex mode, found real");
+	}
+	if (!mode_wanted(a))
+		return uff_skip_dataset(c) < 0 ? uff_fail(c, e, "expected -1 (end of dataset 55)") : 0;
+	size_t n;
+	double srr, sii, sri;
+	if (read_mode_values(a, c, &h, &n, &srr, &sii, &sri, e))
+		return -1;
+	return keep_mode(a, c, &h, n, srr, sii, sri, e);
+}
+
+static int read_2414(acc *a, uff_cur *c, dva_err *e)
+{
+	mode_head h = {0};
+	h.ds = "2414";
+	h.line = c->line - 1;
+	long v[8];
+	if (read_ints_n(c, v, 1, "the analysis dataset label (dataset 2414 record 1)", e))
+		return -1;
+	if (uff_need(c, "the analysis dataset name (record 2)", e))
+		return -1;
+	if (read_ints_n(c, v, 1, "the dataset location (dataset 2414 record 3)", e))
+		return -1;
+	long loc = v[0];
+	for (int i = 0; i < 5; i++) {
+		if (uff_need(c, "an ID line (dataset 2414 records 4-8)", e))
+			return -1;
+		if (uff_is_delim(c))
+			return uff_fail(c, e, "expected an ID line (dataset 2414 records 4-8), found the end of the dataset");
+	}
+	long r9[6], r10[8];
+	if (read_ints_n(c, r9, 6, "model type, analysis type, data characteristic, result type, data type, values (record 9)", e) ||
+	    read_ints_n(c, r10, 8, "the 8 integers of record 10", e))
+		return -1;
+	if (uff_need(c, "record 11", e))
+		return -1;
+	if (uff_line_ints(c, v, 8, e) < 0)
+		return -1;
+	double r12[6], r13[6];
+	if (uff_reals(c, r12, 6, "time, frequency, eigenvalue, modal mass, damping ratios (record 12)", e) ||
+	    uff_reals(c, r13, 6, "complex eigenvalue, modal A and B (record 13)", e))
+		return -1;
+	if (loc != 1) {
+		char why[96];
+		snprintf(why, sizeof why, "dataset 2414 with data location %ld (not data at nodes)", loc);
+		return skip_rest(a, c, why, h.line);
+	}
+	long at = r9[1];
+	if (at != 2 && at != 3 && at != 7) {
+		char why[96];
+		snprintf(why, sizeof why, "dataset 2414 of %s data", analysis_name(at));
+		return skip_rest(a, c, why, h.line);
+	}
+	if (r9[2] < 1 || r9[2] > 3) {
+		char why[96];
+		snprintf(why, sizeof why, "dataset 2414 with data characteristic %ld (not nodal displacements)", r9[2]);
+		return skip_rest(a, c, why, h.line);
+	}
+	if (r9[4] != 2 && r9[4] != 4 && r9[4] != 5 && r9[4] != 6)
+		return uff_fail(c, e, "expected data type 2, 4 (real) or 5, 6 (complex) in record 9, found %ld", r9[4]);
+	h.cplx_data = r9[4] >= 5;
+	if (values_per_node(c, r9[2], r9[5], &h, a->dof_ix, e))
+		return -1;
+	if (at == 2) {
+		h.f = r12[1];
+		if (!(h.f > 0) && r12[2] > 0)
+			h.f = sqrt(r12[2]) / (2 * M_PI); /* eigenvalue w^2 */
+		h.mass = r12[3];
+		h.visc = r12[4];
+		h.hyst = r12[5];
+	} else {
+		h.complex_mode = 1;
+		h.lambda = r13[0] + I * r13[1];
+		h.modal_a = r13[2] + I * r13[3];
+		if (!h.cplx_data)
+			return uff_fail(c, e, "expected complex data for a complex mode, found real");
+	}
+	if (!mode_wanted(a))
+		return uff_skip_dataset(c) < 0 ? uff_fail(c, e, "expected -1 (end of dataset 2414)") : 0;
+	size_t n;
+	double srr, sii, sri;
+	if (read_mode_values(a, c, &h, &n, &srr, &sii, &sri, e))
+		return -1;
+	return keep_mode(a, c, &h, n, srr, sii, sri, e);
+}
+
+static void note_skip(acc *a, long num)
+{
+	for (int i = 0; i < a->nskip; i++)
+		if (a->skip_num[i] == num) {
+			a->skip_cnt[i]++;
+			return;
+		}
+	if (a->nskip < 32) {
+		a->skip_num[a->nskip] = num;
+		a->skip_cnt[a->nskip++] = 1;
+	}
+}
+
+/* The dataset dispatcher over one buffer. */
+static int read_buffer(acc *a, const char *buf, size_t len, const char *name, dva_err *e)
+{
+	uff_cur c;
+	uff_cur_init(&c, buf, len, name);
+	int any = 0;
+	while (uff_next(&c)) {
+		if (c.ls == c.le)
+			continue;
+		if (!uff_is_delim(&c)) {
+			if (!any)
+				return uff_fail(&c, e, "expected -1 (the start of a universal-file dataset)");
+			return uff_fail(&c, e, "expected -1 (the start of the next dataset), found other text");
+		}
+		do {
+			if (!uff_next(&c)) {
+				if (any)
+					return 0; /* a trailing -1 */
+				c.line++;
+				return uff_fail(&c, e, "expected a dataset number, found the end of the file");
+			}
+		} while (c.ls == c.le);
+		long num, bh[4];
+		int binary;
+		if (uff_header(&c, &num, &binary, bh, e))
+			return -1;
+		any = 1;
+		int rc = 0;
+		if (binary) {
+			rc = uff_skip_binary(&c, num, bh, e);
+			note_skip(a, num);
+		} else
+			switch (num) {
+			case 15: rc = read_15(a, &c, e); break;
+			case 2411: rc = read_2411(a, &c, e); break;
+			case 164: rc = uff_read_164(&c, &a->u, e); break;
+			case 55: rc = read_55(a, &c, e); break;
+			case 2414: rc = read_2414(a, &c, e); break;
+			case 2412: rc = read_2412(a, &c, e); break;
+			case 82: rc = read_82(a, &c, e); break;
+			default:
+				note_skip(a, num);
+				if (uff_skip_dataset(&c) < 0) {
+					c.line++;
+					return uff_fail(&c, e, "expected -1 (end of dataset %ld), found the end of the file", num);
+				}
+			}
+		if (rc)
+			return -1;
+		if (progress(a, &c, e))
+			return -1;
+	}
+	if (!any) {
+		c.line = c.line ? c.line : 1;
+		return uff_fail(&c, e, "expected a universal-file dataset, found %s", len ? "blank lines" : "an empty file");
+	}
+	return 0;
+}
+
+/* ---- assembly ---- */
+
+typedef struct lab_ix {
+	long label;
+	size_t ix;
+} lab_ix;
+
+static int cmp_lab(const void *x, const void *y)
+{
+	const lab_ix *p = x, *q = y;
+	if (p->label != q->label)
+		return p->label < q->label ? -1 : 1;
+	return p->ix < q->ix ? -1 : p->ix > q->ix;
+}
+
+static long find_lab(const lab_ix *t, size_t n, long label)
+{
+	size_t lo = 0, hi = n;
+	while (lo < hi) {
+		size_t mid = lo + (hi - lo) / 2;
+		if (t[mid].label < label)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	return lo < n && t[lo].label == label ? (long)t[lo].ix : -1;
+}
+
+static dva_model *assemble(acc *a, const char *name, const char *name2, dva_err *e)
+{
+	const dva_load_opts *o = a->o;
+	char both[600];
+	snprintf(both, sizeof both, "%s%s%s", name, name2 ? " + " : "", name2 ? name2 : "");
+	if (a->nm == 0) {
+		dva_err_set(e, "%s: no mode shapes (expected dataset 55 or 2414 of normal or complex modes%s)", both,
+		            a->seen ? " in the mode range" : "");
+		return NULL;
+	}
+	/* the node set: the node datasets, or the labels of the first mode */
+	int coords = a->nn > 0;
+	if (!coords) {
+		uff_note(o, "%s: no node coordinates (datasets 15, 2411): nodes placed at the origin", both);
+		for (size_t i = 0; i < a->modes[0].n; i++) {
+			if (uff_grow((void **)&a->nodes, &a->capn, a->nn + 1, sizeof *a->nodes, e))
+				return NULL;
+			a->nodes[a->nn++] = (dva_node){a->modes[0].labels[i], 0, 0, 0};
+		}
+	}
+	lab_ix *t = malloc(a->nn * sizeof *t);
+	if (!t) {
+		dva_err_set(e, "out of memory");
+		return NULL;
+	}
+	for (size_t i = 0; i < a->nn; i++)
+		t[i] = (lab_ix){a->nodes[i].label, i};
+	qsort(t, a->nn, sizeof *t, cmp_lab);
+	/* a node given twice: keep the first definition */
+	size_t nt = 0, dup = 0;
+	for (size_t i = 0; i < a->nn; i++) {
+		if (nt && t[nt - 1].label == t[i].label) {
+			dup++;
+			continue;
+		}
+		t[nt++] = t[i];
+	}
+	if (dup)
+		uff_note(o, "%s: %zu node labels defined twice: first definitions kept", both, dup);
+	/* keep: which nodes go into the model (subset; shape values in every mode) */
+	unsigned char *keep = calloc(a->nn, 1);
+	unsigned *cnt = calloc(a->nn, sizeof *cnt);
+	long *map = NULL;
+	dva_model *m = NULL;
+	if (!keep || !cnt) {
+		dva_err_set(e, "out of memory");
+		goto fail;
+	}
+	for (size_t k = 0; k < nt; k++)
+		keep[t[k].ix] = 1;
+	if (o->nodes) {
+		unsigned char *sub = calloc(a->nn, 1);
+		if (!sub) {
+			dva_err_set(e, "out of memory");
+			goto fail;
+		}
+		for (size_t k = 0; k < o->nnodes; k++) {
+			long ix = find_lab(t, nt, o->nodes[k]);
+			if (ix < 0) {
+				dva_err_set(e, "%s: node %ld (of the node subset) is not in the file", both, o->nodes[k]);
+				free(sub);
+				goto fail;
+			}
+			sub[ix] = 1;
+		}
+		for (size_t i = 0; i < a->nn; i++)
+			keep[i] &= sub[i];
+		free(sub);
+	}
+	/* per mode: the node index of each value */
+	map = malloc(a->modes[0].n * sizeof *map);
+	size_t mapcap = a->modes[0].n;
+	if (!map) {
+		dva_err_set(e, "out of memory");
+		goto fail;
+	}
+	for (size_t j = 0; j < a->nm; j++) {
+		mode_acc *md = &a->modes[j];
+		if (!md->shared) {
+			if (md->n > mapcap) {
+				long *nm2 = realloc(map, md->n * sizeof *map);
+				if (!nm2) {
+					dva_err_set(e, "out of memory");
+					goto fail;
+				}
+				map = nm2;
+				mapcap = md->n;
+			}
+			for (size_t i = 0; i < md->n; i++) {
+				map[i] = find_lab(t, nt, md->labels[i]);
+				if (map[i] < 0) {
+					dva_err_set(e, "%s:%ld: node %ld has shape values but no coordinates", md->file, md->line,
+					            md->labels[i]);
+					goto fail;
+				}
+			}
+		}
+		for (size_t i = 0; i < md->n; i++)
+			cnt[map[i]]++;
+	}
+	size_t nk = 0, missing = 0, twice = 0;
+	for (size_t k = 0; k < nt; k++) {
+		size_t i = t[k].ix;
+		if (!keep[i])
+			continue;
+		if (cnt[i] < a->nm) {
+			keep[i] = 0;
+			missing++;
+		} else if (cnt[i] > a->nm) {
+			twice++;
+		} else
+			nk++;
+	}
+	if (twice) {
+		dva_err_set(e, "%s: %zu nodes have more than one value in a mode", both, twice);
+		goto fail;
+	}
+	if (missing) {
+		if (o->nodes) {
+			dva_err_set(e, "%s: %zu nodes of the subset have no shape values in some modes", both, missing);
+			goto fail;
+		}
+		uff_note(o, "%s: %zu nodes have no shape values in some modes: left out", both, missing);
+	}
+	if (nk == 0) {
+		dva_err_set(e, "%s: no node has shape values in every mode", both);
+		goto fail;
+	}
+	m = dva_model_new(nk, a->nm, e);
+	if (!m)
+		goto fail;
+	/* model node index of each kept file node, in file order */
+	long *pos = malloc(a->nn * sizeof *pos);
+	free(cnt);
+	cnt = NULL;
+	if (!pos) {
+		dva_err_set(e, "out of memory");
+		goto fail;
+	}
+	size_t q = 0;
+	for (size_t i = 0; i < a->nn; i++) {
+		pos[i] = keep[i] ? (long)q : -1;
+		if (keep[i])
+			m->nodes[q++] = a->nodes[i];
+	}
+	int assumed = 0;
+	for (size_t j = 0; j < a->nm; j++) {
+		mode_acc *md = &a->modes[j];
+		if (!md->shared)
+			for (size_t i = 0; i < md->n; i++)
+				map[i] = find_lab(t, nt, md->labels[i]);
+		for (size_t i = 0; i < md->n; i++) {
+			long p = pos[map[i]];
+			if (p >= 0)
+				m->phi[(size_t)p * a->nm + j] = md->val[i];
+		}
+		m->freq[j] = md->f;
+		m->mass[j] = md->mass;
+		m->zeta[j] = md->zeta;
+		assumed |= md->mass_missing;
+	}
+	free(pos);
+	m->dof = o->dof ? o->dof : 'z';
+	m->mass_assumed = assumed;
+	if (assumed)
+		uff_note(o, "%s: modal masses missing or zero: shapes taken as mass-normalised (M = 1)", both);
+	snprintf(m->source, sizeof m->source, "%s%s%s", name, name2 ? " " : "", name2 ? name2 : "");
+	if (dva_model_finish(m, e)) {
+		dva_err_prefix(e, "%s", both);
+		goto fail;
+	}
+	free(t);
+	free(keep);
+	free(map);
+	return m;
+fail:
+	dva_model_free(m);
+	free(t);
+	free(keep);
+	free(cnt);
+	free(map);
+	return NULL;
+}
+
+static dva_mesh *take_mesh(acc *a, dva_err *e)
+{
+	if (!a->nel && !a->ntr)
+		return NULL;
+	dva_mesh *ms = dva_xcalloc(1, sizeof *ms, e);
+	if (!ms)
+		return NULL;
+	ms->nel = a->nel;
+	ms->el_type = a->el_type;
+	ms->el_start = a->el_start;
+	ms->el_nodes = a->el_nodes;
+	ms->ntr = a->ntr;
+	ms->tr_start = a->tr_start;
+	ms->tr_nodes = a->tr_nodes;
+	ms->tr_name = a->tr_name;
+	a->el_type = NULL;
+	a->el_start = NULL;
+	a->el_nodes = NULL;
+	a->tr_start = NULL;
+	a->tr_nodes = NULL;
+	a->tr_name = NULL;
+	return ms;
+}
+
+void dva_mesh_free(dva_mesh *m)
+{
+	if (!m)
+		return;
+	free(m->el_type);
+	free(m->el_start);
+	free(m->el_nodes);
+	free(m->tr_start);
+	free(m->tr_nodes);
+	free(m->tr_name);
+	free(m);
+}
+
+static void note_skipped(acc *a, const char *name)
+{
+	for (int i = 0; i < a->nskip; i++)
+		uff_note(a->o, "%s: dataset %ld skipped (%ld time%s: not part of a model)", name, a->skip_num[i],
+		         a->skip_cnt[i], a->skip_cnt[i] == 1 ? "" : "s");
+	a->nskip = 0;
+}
+
+dva_model *dva_uff_parse_model(const char *buf, size_t len, const char *name, const char *buf2, size_t len2,
+                               const char *name2, const dva_load_opts *o, dva_mesh **mesh, dva_err *e)
+{
+	dva_load_opts def;
+	if (!o) {
+		dva_load_opts_init(&def);
+		o = &def;
+	}
+	if (mesh)
+		*mesh = NULL;
+	char dof = o->dof ? o->dof : 'z';
+	if (dof != 'x' && dof != 'y' && dof != 'z') {
+		dva_err_set(e, "dof must be x, y or z");
+		return NULL;
+	}
+	acc a;
+	memset(&a, 0, sizeof a);
+	a.o = o;
+	a.dof_ix = dof - 'x';
+	a.total = len + (buf2 ? len2 : 0);
+	uff_units_init(&a.u);
+	dva_model *m = NULL;
+	if (read_buffer(&a, buf, len, name, e))
+		goto done;
+	note_skipped(&a, name);
+	if (buf2) {
+		a.done = len;
+		/* units apply per file */
+		uff_units_init(&a.u);
+		if (read_buffer(&a, buf2, len2, name2, e))
+			goto done;
+		note_skipped(&a, name2);
+	}
+	m = assemble(&a, name, buf2 ? name2 : NULL, e);
+	if (m && mesh) {
+		*mesh = take_mesh(&a, e);
+		if (!*mesh && (a.nel || a.ntr)) {
+			dva_model_free(m);
+			m = NULL;
+		}
+	}
+	if (m && o->progress)
+		o->progress(o->progress_data, 1.0);
+done:
+	acc_free(&a);
+	return m;
+}
+
+dva_model *dva_uff_load_model(const char *path, const char *path2, const dva_load_opts *o, dva_mesh **mesh,
+                              dva_err *e)
+{
+	uff_file f1, f2 = {0};
+	if (uff_map(path, &f1, e))
+		return NULL;
+	if (path2 && uff_map(path2, &f2, e)) {
+		uff_unmap(&f1);
+		return NULL;
+	}
+	dva_model *m = dva_uff_parse_model(f1.buf, f1.len, path, path2 ? f2.buf : NULL, f2.len, path2, o, mesh, e);
+	uff_unmap(&f1);
+	if (path2)
+		uff_unmap(&f2);
+	return m;
+}
+
+/* Entry points for the format table of io.c. */
+dva_model *dva_uff_load(const char *path, const char *path2, const dva_load_opts *o, dva_err *e)
+{
+	return dva_uff_load_model(path, path2, o, NULL, e);
+}
+
+int dva_uff_sniff(const char *head, size_t n)
+{
+	/* first non-blank line "-1", then a dataset number */
+	size_t i = 0;
+	while (i < n && (head[i] == ' ' || head[i] == '\r' || head[i] == '\n' || head[i] == '\t'))
+		i++;
+	if (i + 2 > n || head[i] != '-' || head[i + 1] != '1')
+		return 0;
+	i += 2;
+	while (i < n && (head[i] == ' ' || head[i] == '\r' || head[i] == '\t'))
+		i++;
+	if (i >= n || head[i] != '\n')
+		return 0;
+	while (i < n && (head[i] == ' ' || head[i] == '\r' || head[i] == '\n'))
+		i++;
+	return i < n && head[i] >= '0' && head[i] <= '9';
+}
