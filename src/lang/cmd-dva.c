@@ -420,14 +420,29 @@ const dva_cmd_entry cmd_dva_clear_entry = {
 dva_table *dva_absorbers_table(const dva_session *s)
 {
 	const dva_model *m = s->model;
-	static const char *const head[] = {"name", "node", "mass_kg", "freq_hz", "zeta",
-	                                   "k",    "c",    "mode",    "mu",      "on",
-	                                   "static_defl_mm"};
-	dva_table *t = dva_table_new("absorbers (zeta = c / (2 m w_a), relative to the absorber's "
-	                             "own frequency)",
-	                             11, head);
+	static const char *const head[] = {"name", "node",     "mass_kg",        "freq_hz",
+	                                   "zeta", "k",        "c",              "mode",
+	                                   "mu",   "on",       "static_defl_mm", "stroke_m",
+	                                   "spring_force_n", "worst_hz"};
+	char title[256];
+	snprintf(title, sizeof title,
+	         "absorbers (zeta = c / (2 m w_a), relative to the absorber's own frequency;\n"
+	         "stroke and spring force at the frequency of the largest stroke in the band, per %s)",
+	         s->motion ? "1 m/s^2 of input acceleration" : "1 N at each input");
+	dva_table *t = dva_table_new(title, 14, head);
 	if (!t)
 		return NULL;
+	double *f = NULL;
+	size_t nf = 0;
+	double lo = 0, hi = 0;
+	double complex *X = NULL;
+	dva_excitation x;
+	dva_err e;
+	/* the motion of each attachment node with every active absorber in place */
+	int have = m && s->na && dva_session_excitation(s, &x, &e) == 0 &&
+	           dva_session_freqs(s, &f, &nf, &e) == 0 && (X = malloc(nf * sizeof *X)) != NULL;
+	if (have)
+		dva_session_band(s, f, nf, &lo, &hi);
 	for (size_t i = 0; i < s->na; i++) {
 		const dva_absorber *a = &s->abs[i];
 		size_t r = dva_table_row(t);
@@ -445,7 +460,37 @@ dva_table *dva_absorbers_table(const dva_session *s)
 		}
 		dva_table_set(t, r, 9, "%s", a->on ? "yes" : "no");
 		dva_table_num(t, r, 10, 1e3 * 9.80665 / (wa * wa));
+		if (!have || !a->on)
+			continue;
+		dva_excitation xa = x;
+		xa.out = a->node;
+		xa.kind = DVA_RECEPTANCE;
+		if (dva_response(m, s->abs, s->na, &xa, s->solver, f, nf, X, &e) != 0)
+			continue;
+		double best = -1, bf = 0, bforce = 0;
+		for (size_t q = 0; q < nf; q++) {
+			if (f[q] < lo || f[q] > hi)
+				continue;
+			double w = 2 * M_PI * f[q];
+			/* relative motion of the mass against its node: X w^2 m / (k - w^2 m + i w c) */
+			double complex rel = X[q] * w * w * a->m / (a->k - w * w * a->m + I * w * a->c);
+			double st = cabs(rel);
+			if (s->motion && w > 0)
+				st /= w * w; /* per unit input acceleration instead of displacement */
+			if (st > best) {
+				best = st;
+				bf = f[q];
+				bforce = a->k * st;
+			}
+		}
+		if (best >= 0) {
+			dva_table_num(t, r, 11, best);
+			dva_table_num(t, r, 12, bforce);
+			dva_table_num(t, r, 13, bf);
+		}
 	}
+	free(f);
+	free(X);
 	return t;
 }
 
@@ -464,7 +509,10 @@ const dva_cmd_entry cmd_dva_list_entry = {
 	.summary = "table of absorbers (the paper's Tab. 2 and what it takes to build them)",
 	.help = "Columns: name, node, mass_kg, freq_hz, zeta, k (N/m), c (Ns/m), mode (target,\n"
 	        "from 1), mu (m / (M_j / max|phi_j|^2)), on, static_defl_mm (g / w_a^2: how far the\n"
-	        "spring sags under the absorber's weight).\n"
+	        "spring sags under the absorber's weight), stroke_m and spring_force_n (the\n"
+	        "amplitude of the mass's motion relative to its node, and k times it, at worst_hz,\n"
+	        "the frequency in the band where that stroke is largest; per 1 N at each input\n"
+	        "node, or per 1 m/s^2 of input acceleration for motion input).\n"
 	        "zeta = c / (2 m w_a), relative to the absorber's own frequency w_a = sqrt(k/m).",
 	.args = no_args,
 	.flags = CMD_NOJOURNAL,

@@ -93,7 +93,7 @@ static int exec_dvas(dva_ctx *c)
 const dva_cmd_entry cmd_export_dvas_entry = {
 	.name = "export dvas",
 	.summary = "write the absorbers as CSV (the columns of dva list)",
-	.help = "Columns: name,node,mass_kg,freq_hz,zeta,k,c,mode,mu,on,static_defl_mm.",
+	.help = "Columns: name,node,mass_kg,freq_hz,zeta,k,c,mode,mu,on,static_defl_mm,stroke_m,spring_force_n,worst_hz.",
 	.args = file_args,
 	.exec = exec_dvas,
 	.flags = CMD_NOJOURNAL,
