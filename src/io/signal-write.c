@@ -1,0 +1,35 @@
+/* Writes signals as CSV (what `signal save` does): a rate comment, a header
+ * with names and units, one row per sample. */
+#include <stdio.h>
+
+#include "signal-io.h"
+
+typedef struct csvw {
+	const dva_signal *s;
+	int digits;
+	double scale;
+} csvw;
+
+static int write_csv(FILE *f, const void *data, dva_err *e)
+{
+	const csvw *w = data;
+	const dva_signal *s = w->s;
+	const char *unit = w->scale == 1e-3 ? "mm/s^2" : "m/s^2";
+	fprintf(f, "# dva signal: %s\n# rate %.17g Hz\n", s->source[0] ? s->source : "(made in dva)", s->rate);
+	for (size_t k = 0; k < s->naxes; k++)
+		fprintf(f, "%s%s [%s]", k ? "," : "", s->name[k][0] ? s->name[k] : "a", unit);
+	fputc('\n', f);
+	for (size_t i = 0; i < s->n; i++) {
+		for (size_t k = 0; k < s->naxes; k++)
+			fprintf(f, "%s%.*g", k ? "," : "", w->digits, s->data[k * s->n + i] / w->scale);
+		if (fputc('\n', f) == EOF)
+			return dva_err_set(e, "write failed");
+	}
+	return 0;
+}
+
+int dva_io_write_signal_csv(const dva_signal *s, const char *path, int digits, double unit_scale, dva_err *e)
+{
+	csvw w = {s, digits < 1 ? 6 : digits > 17 ? 17 : digits, unit_scale == 1e-3 ? 1e-3 : 1};
+	return dva_write_atomic(path, write_csv, &w, e);
+}
