@@ -165,6 +165,13 @@ static char guess_sep(const char *line)
 /* "az [mm/s^2]" -> name "az", scale 1e-3. Returns -1 for an unknown unit. */
 static int name_unit(const char *field, char *name, size_t len, double *scale, char *unit, size_t ulen)
 {
+	char unq[256];
+	size_t fl = strlen(field);
+	if (fl >= 2 && fl < sizeof unq && (field[0] == '"' || field[0] == '\'') && field[fl - 1] == field[0]) {
+		memcpy(unq, field + 1, fl - 2);
+		unq[fl - 2] = 0;
+		field = unq;
+	}
 	const char *b = strpbrk(field, "[(");
 	size_t nl = b ? (size_t)(b - field) : strlen(field);
 	while (nl && isspace((unsigned char)field[nl - 1]))
@@ -372,7 +379,7 @@ dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_
 		}
 		for (size_t k = 1; k < nrow; k++)
 			if (fabs(t[k] - t[k - 1] - dt0) > 0.01 * dt0 + 1e-9 * fabs(t[k])) {
-				dva_err_set(e, "%s:%ld: time step %g s where the first step is %g s: samples must be evenly spaced",
+				dva_err_set(e, "%s:%ld: time step %g s where the first step is %g s: the signal must be uniformly sampled",
 				            path, first_data + (long)k, t[k] - t[k - 1], dt0);
 				goto fail;
 			}

@@ -603,7 +603,8 @@ static void test_signal(void)
 	o.columns[0] = "ay";
 	o.columns[1] = NULL;
 	s = dva_io_load_signal(p, &o, &e);
-	ok(s && s->naxes == 1 && s->data[2] == 30 && s->axis[0] == 'z', "signal csv: a column by name");
+	/* the signal reader (src/io/signal-csv.c) takes the axis from a name like ay */
+	ok(s && s->naxes == 1 && s->data[2] == 30 && s->axis[0] == 'y', "signal csv: a column by name");
 	dva_signal_free(s);
 	o.columns[0] = "2";
 	o.rate = 50;

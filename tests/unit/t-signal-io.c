@@ -93,7 +93,7 @@ int main(void)
 	ok(!s && strstr(e.msg, "e.csv:3:"), "ragged row: %s", e.msg);
 	p = put("f.csv", "t,a\n0,1\n0.1,2\n0.3,3\n");
 	s = load(p, NULL, NULL, 0, &e);
-	ok(!s && strstr(e.msg, "f.csv:4:") && strstr(e.msg, "evenly"), "uneven time names the line: %s", e.msg);
+	ok(!s && strstr(e.msg, "f.csv:4:") && strstr(e.msg, "uniformly"), "uneven time names the line: %s", e.msg);
 	p = put("g.csv", "a [furlong/s^2]\n1\n");
 	s = load(p, NULL, NULL, 10, &e);
 	ok(!s && strstr(e.msg, "g.csv:1:1: unknown unit"), "unknown unit: %s", e.msg);
@@ -105,6 +105,26 @@ int main(void)
 	s = load("/nonexistent/x.csv", NULL, NULL, 10, &e);
 	ok(!s && strstr(e.msg, "/nonexistent/x.csv"), "missing file: %s", e.msg);
 
+	/* writer round trip */
+	{
+		dva_signal *w = dva_signal_new(1000, 2, 1024, &e);
+		for (size_t i = 0; i < 2000; i++)
+			w->data[i] = sin(0.01 * (double)i);
+		snprintf(w->name[0], 64, "floor-z");
+		snprintf(w->name[1], 64, "seat-y");
+		w->axis[1] = 'y';
+		char path[256];
+		snprintf(path, sizeof path, "%s/w.csv", dir);
+		ok(dva_io_write_signal_csv(w, path, 8, 1e-3, &e) == 0, "write CSV in mm/s^2");
+		s = load(path, NULL, NULL, 0, &e);
+		ok(s && s->rate == 1024 && s->naxes == 2 && s->axis[0] == 'z' && s->axis[1] == 'y', "read back: rate and axes");
+		double d = 0;
+		for (size_t i = 0; s && i < 2000; i++)
+			d = fmax(d, fabs(s->data[i] - w->data[i]));
+		ok(s && d < 1e-9, "read back: values within 8 digits of mm/s^2 (%.2g)", d);
+		dva_signal_free(s);
+		dva_signal_free(w);
+	}
 #ifdef HAVE_SNDFILE
 	{
 		char path[256];
