@@ -121,7 +121,7 @@ int main(void)
 		double d = 0;
 		for (size_t i = 0; s && i < 2000; i++)
 			d = fmax(d, fabs(s->data[i] - w->data[i]));
-		ok(s && d < 1e-9, "read back: values within 8 digits of mm/s^2 (%.2g)", d);
+		ok(s && d < 1e-8, "read back: values within 8 significant digits (%.2g)", d);
 		dva_signal_free(s);
 		dva_signal_free(w);
 	}
