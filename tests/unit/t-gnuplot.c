@@ -64,6 +64,7 @@ int main(void)
 	ok(none == NULL && strstr(e.msg, "gnuplot not found"), "missing gnuplot: %s", e.msg);
 	if (old)
 		setenv("PATH", old, 1);
+	free(old);
 
 	char exe[1024];
 	if (!dva_gp_find(exe, sizeof exe)) {
