@@ -56,7 +56,9 @@ int dva_uff_write(FILE *f, const dva_model *m, dva_err *e)
 		/* structural model, normal mode, 3 translations, displacement, real, 3 values */
 		fprintf(f, "%10d%10d%10d%10d%10d%10d\n", 1, 2, 2, 8, 2, 3);
 		fprintf(f, "%10d%10d%10d%10zu\n", 2, 4, 1, j + 1);
-		fprintf(f, "%13.5E%13.5E%13.5E%13.5E\n", m->freq[j], m->mass[j], m->zeta[j], 0.0);
+		/* an assumed mass is written as 0 (missing), so a reload says so again */
+		double mass = m->mass_assumed && m->mass[j] == 1 ? 0 : m->mass[j];
+		fprintf(f, "%13.5E%13.5E%13.5E%13.5E\n", m->freq[j], mass, m->zeta[j], 0.0);
 		for (size_t i = 0; i < m->nn; i++) {
 			double v[3] = {0, 0, 0};
 			v[dix] = m->phi[i * m->nm + j];

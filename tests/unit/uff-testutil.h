@@ -10,7 +10,7 @@
 
 static char tu_dir[256];
 
-static const char *tu_mkdir(void)
+static inline const char *tu_mkdir(void)
 {
 	const char *t = getenv("TMPDIR");
 	snprintf(tu_dir, sizeof tu_dir, "%s/dva-uff-XXXXXX", t && *t ? t : "/tmp");
@@ -21,7 +21,7 @@ static const char *tu_mkdir(void)
 	return tu_dir;
 }
 
-static void tu_rmdir(void)
+static inline void tu_rmdir(void)
 {
 	char cmd[300];
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", tu_dir);
@@ -30,7 +30,7 @@ static void tu_rmdir(void)
 }
 
 /* path of a file in the scratch directory (static buffer rotation) */
-static const char *tu_path(const char *name)
+static inline const char *tu_path(const char *name)
 {
 	static char buf[8][300];
 	static int k;
@@ -39,7 +39,7 @@ static const char *tu_path(const char *name)
 	return p;
 }
 
-static const char *tu_write(const char *name, const char *text, size_t len)
+static inline const char *tu_write(const char *name, const char *text, size_t len)
 {
 	const char *p = tu_path(name);
 	FILE *f = fopen(p, "wb");
@@ -50,7 +50,7 @@ static const char *tu_write(const char *name, const char *text, size_t len)
 	return p;
 }
 
-static const char *tu_writes(const char *name, const char *text)
+static inline const char *tu_writes(const char *name, const char *text)
 {
 	return tu_write(name, text, strlen(text));
 }
@@ -60,7 +60,7 @@ typedef struct tu_notes {
 	int n;
 } tu_notes;
 
-static void tu_note(void *data, const char *msg)
+static inline void tu_note(void *data, const char *msg)
 {
 	tu_notes *t = data;
 	size_t k = strlen(t->text);
