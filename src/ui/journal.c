@@ -1,0 +1,136 @@
+/* The state directory, the session journal and atomic writes. */
+#define _GNU_SOURCE
+#include "journal.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+static int mkdir_p(char *path, dva_err *e)
+{
+	for (char *p = path + 1; *p; p++) {
+		if (*p != '/')
+			continue;
+		*p = 0;
+		int r = mkdir(path, 0700);
+		*p = '/';
+		if (r < 0 && errno != EEXIST)
+			return dva_err_set(e, "%s: cannot create directory: %s", path, strerror(errno));
+	}
+	if (mkdir(path, 0700) < 0 && errno != EEXIST)
+		return dva_err_set(e, "%s: cannot create directory: %s", path, strerror(errno));
+	return 0;
+}
+
+int dva_state_path(const char *name, char *buf, size_t len, dva_err *e)
+{
+	char dir[4096];
+	const char *xdg = getenv("XDG_STATE_HOME"), *home = getenv("HOME");
+	/* the XDG spec: a relative XDG_STATE_HOME is invalid and ignored */
+	if (xdg && xdg[0] == '/')
+		snprintf(dir, sizeof dir, "%s/dva", xdg);
+	else if (home && *home)
+		snprintf(dir, sizeof dir, "%s/.local/state/dva", home);
+	else
+		return dva_err_set(e, "neither XDG_STATE_HOME nor HOME is set: no place for the session state");
+	if (mkdir_p(dir, e) < 0)
+		return -1;
+	if ((size_t)snprintf(buf, len, "%s/%s", dir, name) >= len)
+		return dva_err_set(e, "%s/%s: path too long", dir, name);
+	return 0;
+}
+
+int dva_journal_open(dva_journal *j, const char *path, int append, dva_err *e)
+{
+	memset(j, 0, sizeof *j);
+	if (path)
+		snprintf(j->path, sizeof j->path, "%s", path);
+	else if (dva_state_path("session.dva", j->path, sizeof j->path, e) < 0)
+		return -1;
+	j->f = fopen(j->path, append ? "a" : "w");
+	if (!j->f)
+		return dva_err_set(e, "%s: %s", j->path, strerror(errno));
+	if (!append) {
+		char when[64];
+		time_t t = time(NULL);
+		strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", localtime(&t));
+		fprintf(j->f, "# dva session journal, started %s; replay with dva --resume\n", when);
+		fflush(j->f);
+	}
+	return 0;
+}
+
+void dva_journal_cmd(void *data, const char *cmd)
+{
+	dva_journal *j = data;
+	if (!j || !j->f || !cmd)
+		return;
+	size_t n = strlen(cmd);
+	while (n && (cmd[n - 1] == '\n' || cmd[n - 1] == ' '))
+		n--;
+	if (!n)
+		return;
+	/* a multi-line command keeps its continuation backslashes from the source,
+	 * so it replays as one command */
+	if (fwrite(cmd, 1, n, j->f) != n || fputc('\n', j->f) == EOF || fflush(j->f) != 0) {
+		if (!j->failed)
+			fprintf(stderr, "dva: %s: journal write failed: %s\n", j->path, strerror(errno));
+		j->failed = 1;
+	}
+}
+
+void dva_journal_close(dva_journal *j)
+{
+	if (j && j->f) {
+		fclose(j->f);
+		j->f = NULL;
+	}
+}
+
+int dva_write_atomic(const char *path, const char *data, size_t n, dva_err *e)
+{
+	char *tmp = NULL;
+	const char *slash = strrchr(path, '/');
+	if (!*path)
+		return dva_err_set(e, "empty file name");
+	if (asprintf(&tmp, "%.*s.%s.tmp-XXXXXX", slash ? (int)(slash - path + 1) : 0, path,
+	             slash ? slash + 1 : path) < 0)
+		return dva_err_set(e, "out of memory");
+	int fd = mkstemp(tmp);
+	if (fd < 0) {
+		dva_err_set(e, "%s: cannot write there: %s", path, strerror(errno));
+		free(tmp);
+		return -1;
+	}
+	size_t done = 0;
+	while (done < n) {
+		ssize_t k = write(fd, data + done, n - done);
+		if (k < 0 && errno == EINTR)
+			continue;
+		if (k <= 0)
+			break;
+		done += (size_t)k;
+	}
+	int err = done < n ? errno : 0;
+	if (!err && fsync(fd) < 0)
+		err = errno;
+	/* mkstemp makes 0600; a user file gets the usual umask-governed mode */
+	mode_t um = umask(0);
+	umask(um);
+	fchmod(fd, 0666 & ~um);
+	if (close(fd) < 0 && !err)
+		err = errno;
+	if (!err && rename(tmp, path) < 0)
+		err = errno;
+	if (err) {
+		unlink(tmp);
+		free(tmp);
+		return dva_err_set(e, "%s: %s", path, strerror(err ? err : EIO));
+	}
+	free(tmp);
+	return 0;
+}
