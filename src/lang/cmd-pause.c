@@ -1,0 +1,34 @@
+/* pause: a stop in a teaching script. The TUI shows the text and waits for a
+ * key; a batch run goes straight on. */
+#include "session.h"
+
+static const dva_argspec pause_args[] = {
+	{ .key = "TEXT", .type = ARG_WORD, .nmin = 0, .nmax = DVA_MAX_VALS, .flags = ARG_POSITIONAL | ARG_REST, .meta = "TEXT" },
+	{ .key = NULL },
+};
+
+static int pause_exec(dva_ctx *c)
+{
+	dva_session *s = c->s;
+	const dva_argval *v = dva_arg(c, "TEXT");
+	char text[512] = "";
+	size_t n = 0;
+	for (int i = 0; v && v->present && i < v->n && n + 2 < sizeof text; i++) {
+		int k = snprintf(text + n, sizeof text - n, "%s%s", i ? " " : "", v->str[i] ? v->str[i] : "");
+		if (k > 0)
+			n += (size_t)k < sizeof text - n ? (size_t)k : sizeof text - n - 1;
+	}
+	if (s->fe && s->fe->pause)
+		s->fe->pause(s->fe, text[0] ? text : "press a key to go on");
+	return 0;
+}
+
+const dva_cmd_entry cmd_pause_entry = {
+	.name = "pause",
+	.summary = "wait for a key in the TUI (teaching scripts); nothing in batch",
+	.help = "Shows TEXT in the status line and waits for a key when the TUI runs;\n"
+	        "a script run with --no-tui, -c or from a file goes straight on.",
+	.args = pause_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = pause_exec,
+};

@@ -1,0 +1,232 @@
+/* The plot callback: collects the session's curves (bare, with absorbers,
+ * stored sweep curves) and hands them to the canvas or to gnuplot. One
+ * gnuplot process serves the whole run, so a window stays open and follows
+ * the design. */
+#define _GNU_SOURCE
+#include "plot.h"
+
+#include <complex.h>
+#include <langinfo.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "gnuplot.h"
+#include "journal.h"
+
+static dva_gp *gp;         /* the one gnuplot process, started on first use */
+static int gp_window;       /* a live window shows the session */
+static char gp_title[256];  /* the title it was drawn with */
+
+int dva_ui_utf8(void)
+{
+	const char *cs = nl_langinfo(CODESET);
+	return cs && (!strcasecmp(cs, "UTF-8") || !strcasecmp(cs, "utf8"));
+}
+
+const char *dva_ui_kind_label(dva_resp_kind k)
+{
+	switch (k) {
+	case DVA_RECEPTANCE: return "|receptance| [m/N]";
+	case DVA_MOBILITY: return "|mobility| [m/(N s)]";
+	case DVA_ACCELERANCE: return "|accelerance| [m/(N s^2)]";
+	case DVA_TRANSMISSIBILITY: return "|transmissibility| [-]";
+	}
+	return "|H|";
+}
+
+void dva_plot_data_free(dva_plot_data *d)
+{
+	free(d->f);
+	for (size_t k = 0; k < DVA_CANVAS_MAXSERIES; k++)
+		free(d->mag[k]);
+	memset(d, 0, sizeof *d);
+}
+
+static double *magnitudes(const double complex *H, size_t n)
+{
+	double *m = malloc((n ? n : 1) * sizeof *m);
+	if (m)
+		for (size_t i = 0; i < n; i++)
+			m[i] = cabs(H[i]);
+	return m;
+}
+
+int dva_plot_data_get(const dva_session *s, dva_plot_data *d, dva_err *e)
+{
+	memset(d, 0, sizeof *d);
+	if (!s->model)
+		return dva_err_set(e, "no model: nothing to plot (model sdof ... or load model FILE)");
+	double complex *bare = NULL, *with = NULL;
+	size_t non = 0;
+	for (size_t i = 0; i < s->na; i++)
+		non += s->abs[i].on != 0;
+	if (dva_session_curves(s, &d->f, &d->nf, &bare, non ? &with : NULL, e) < 0)
+		return -1;
+	d->mag[0] = magnitudes(bare, d->nf);
+	snprintf(d->label[0], sizeof d->label[0], "bare");
+	d->ns = 1;
+	if (with) {
+		d->mag[1] = magnitudes(with, d->nf);
+		snprintf(d->label[1], sizeof d->label[1], "with %zu absorber%s", non, non == 1 ? "" : "s");
+		d->ns = 2;
+	}
+	free(bare);
+	free(with);
+	for (size_t k = 0; k < d->ns; k++)
+		d->s[k] = (dva_series){ d->label[k], d->f, d->mag[k], d->nf };
+	for (size_t c = 0; c < s->ncurves && d->ns < DVA_CANVAS_MAXSERIES; c++) {
+		size_t k = d->ns++;
+		d->mag[k] = magnitudes(s->curves[c].H, s->curves[c].n);
+		snprintf(d->label[k], sizeof d->label[k], "%s", s->curves[c].label);
+		d->s[k] = (dva_series){ d->label[k], s->curves[c].f, d->mag[k], s->curves[c].n };
+	}
+	for (size_t k = 0; k < d->ns; k++)
+		if (!d->mag[k]) {
+			dva_plot_data_free(d);
+			return dva_err_set(e, "out of memory");
+		}
+	snprintf(d->ylabel, sizeof d->ylabel, "%s", dva_ui_kind_label(s->kind));
+	if (s->band_hi > s->band_lo) {
+		d->band_lo = s->band_lo;
+		d->band_hi = s->band_hi;
+	}
+	d->logx = s->grid.log;
+	return 0;
+}
+
+static int ends_with(const char *s, const char *ext)
+{
+	size_t n = strlen(s), k = strlen(ext);
+	return n >= k && !strcasecmp(s + n - k, ext);
+}
+
+static int ascii_plot(dva_frontend *fe, dva_plot_data *d, const char *file, const char *title, int w, int h,
+                      int utf8, char **text, dva_err *e)
+{
+	dva_plot_spec sp = { .width = w, .height = h, .logx = d->logx, .logy = 1, .band_lo = d->band_lo,
+	                     .band_hi = d->band_hi, .title = title, .xlabel = "frequency [Hz]",
+	                     .ylabel = d->ylabel, .utf8 = utf8, .legend = 1 };
+	dva_canvas *c = dva_canvas_draw(&sp, d->s, d->ns);
+	if (!c)
+		return dva_err_set(e, "plot: %d x %d is too small for a plot", w, h);
+	char *t = dva_canvas_text(c);
+	dva_canvas_free(c);
+	if (!t)
+		return dva_err_set(e, "out of memory");
+	int rc = 0;
+	if (file) {
+		rc = dva_write_atomic(file, t, strlen(t), e);
+		free(t);
+	} else if (text) {
+		*text = t;
+	} else {
+		if (fe && fe->print)
+			fe->print(fe, t);
+		free(t);
+	}
+	return rc;
+}
+
+static void say(dva_frontend *fe, const char *msg)
+{
+	if (fe && fe->error)
+		fe->error(fe, msg);
+}
+
+int dva_ui_plot_sized(dva_frontend *fe, dva_session *s, const char *how, const char *file, const char *title,
+                      int width, int height, char **text, dva_err *e)
+{
+	if (text)
+		*text = NULL;
+	int w = width > 0 ? width : 78, h = height > 0 ? height : 24;
+	const char *term = file ? dva_gp_file_term(file) : NULL;
+	if (!how)
+		how = term ? "gnuplot" : "ascii";
+	int want_gp = !strcmp(how, "gnuplot");
+	if (file && want_gp && !term)
+		return dva_err_set(e, "%s: gnuplot writes .png, .svg or .pdf files", file);
+	if (file && !want_gp && term)
+		return dva_err_set(e, "%s: an ASCII plot is text: name the file .txt (or plot with gnuplot)", file);
+	if (file && !want_gp && !ends_with(file, ".txt"))
+		return dva_err_set(e, "%s: an ASCII plot is written to a .txt file", file);
+
+	dva_plot_data d;
+	if (dva_plot_data_get(s, &d, e) < 0)
+		return -1;
+	int rc;
+	if (!want_gp) {
+		rc = ascii_plot(fe, &d, file, title, w, h, dva_ui_utf8(), text, e);
+		dva_plot_data_free(&d);
+		return rc;
+	}
+	if (gp && !dva_gp_ok(gp)) {
+		dva_gp_stop(gp);
+		gp = NULL;
+		gp_window = 0;
+	}
+	if (!gp) {
+		dva_err ge;
+		gp = dva_gp_start(&ge);
+		if (!gp) {
+			if (file) {
+				dva_plot_data_free(&d);
+				return dva_err_set(e, "%s; cannot write %s", ge.msg, file);
+			}
+			char msg[DVA_ERRLEN + 64];
+			snprintf(msg, sizeof msg, "%s; showing the ASCII plot instead", ge.msg);
+			say(fe, msg);
+			rc = ascii_plot(fe, &d, NULL, title, w, h, dva_ui_utf8(), text, e);
+			dva_plot_data_free(&d);
+			return rc;
+		}
+	}
+	dva_gp_plot p = { .title = title, .xlabel = "frequency [Hz]", .ylabel = d.ylabel, .logx = d.logx,
+	                  .logy = 1, .band_lo = d.band_lo, .band_hi = d.band_hi, .s = d.s, .ns = d.ns,
+	                  .target = file ? DVA_GP_FILE : DVA_GP_AUTO, .file = file, .dumb_w = w, .dumb_h = h };
+	char *out = NULL;
+	int win = 0;
+	rc = dva_gp_draw(gp, &p, &out, &win, e);
+	dva_plot_data_free(&d);
+	if (rc < 0)
+		return -1;
+	if (!file) {
+		gp_window = win;
+		snprintf(gp_title, sizeof gp_title, "%s", title ? title : "");
+	}
+	if (out) {
+		if (text)
+			*text = out;
+		else {
+			if (fe && fe->print)
+				fe->print(fe, out);
+			free(out);
+		}
+	}
+	return 0;
+}
+
+int dva_ui_plot(dva_frontend *fe, dva_session *s, const char *how, const char *file, const char *title,
+                dva_err *e)
+{
+	return dva_ui_plot_sized(fe, s, how, file, title, 0, 0, NULL, e);
+}
+
+void dva_ui_plot_refresh(dva_frontend *fe, dva_session *s)
+{
+	if (!gp || !gp_window || !s->model)
+		return;
+	dva_err e;
+	char title[256];
+	snprintf(title, sizeof title, "%s", gp_title);
+	if (dva_ui_plot_sized(fe, s, "gnuplot", NULL, title[0] ? title : NULL, 0, 0, NULL, &e) < 0)
+		say(fe, e.msg);
+}
+
+void dva_ui_plot_shutdown(void)
+{
+	dva_gp_stop(gp);
+	gp = NULL;
+	gp_window = 0;
+}

@@ -1,0 +1,50 @@
+/* Plotting the session's curves: the frontend plot callback behind the `plot`
+ * command (ASCII/braille text or gnuplot), shared by the plain frontend and
+ * the TUI. */
+#ifndef DVA_UI_PLOT_H
+#define DVA_UI_PLOT_H
+
+#include "../lang/session.h"
+#include "canvas.h"
+
+/* The plain frontend's plot callback. how: "ascii" or "gnuplot" (NULL: by
+ * the file's extension, else ascii). ascii prints through fe->print, or
+ * writes file atomically; gnuplot opens or updates a window where there is a
+ * display, prints the dumb terminal's picture otherwise, or writes
+ * FILE.png|svg|pdf. Without gnuplot: a message and the ASCII plot. */
+int dva_ui_plot(dva_frontend *fe, dva_session *s, const char *how, const char *file, const char *title,
+                dva_err *e);
+
+/* The same with a size for text output (0: 78 x 24); *text, when not NULL,
+ * receives the text picture instead of fe->print (malloc'd). */
+int dva_ui_plot_sized(dva_frontend *fe, dva_session *s, const char *how, const char *file, const char *title,
+                      int width, int height, char **text, dva_err *e);
+
+/* The session's curves as series: bare, with absorbers (when any is on) and
+ * the stored curves, magnitudes. Fills at most max series; the arrays belong
+ * to *store (free with dva_plot_data_free). */
+typedef struct dva_plot_data {
+	double *f;
+	double *mag[DVA_CANVAS_MAXSERIES];
+	char label[DVA_CANVAS_MAXSERIES][64];
+	dva_series s[DVA_CANVAS_MAXSERIES];
+	size_t ns, nf;
+	char ylabel[64];
+	double band_lo, band_hi;
+	int logx;
+} dva_plot_data;
+int dva_plot_data_get(const dva_session *s, dva_plot_data *d, dva_err *e);
+void dva_plot_data_free(dva_plot_data *d);
+
+/* Text mode: braille when the locale's codeset is UTF-8. */
+int dva_ui_utf8(void);
+
+/* The y label for a response kind. */
+const char *dva_ui_kind_label(dva_resp_kind k);
+
+/* A live gnuplot window is open: redraw it (after a design change). */
+void dva_ui_plot_refresh(dva_frontend *fe, dva_session *s);
+/* Stops the gnuplot process if one runs (at exit). */
+void dva_ui_plot_shutdown(void);
+
+#endif
