@@ -3,6 +3,7 @@
  * workbench) on a terminal. */
 #include "config.h"
 
+#include <locale.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,7 +11,10 @@
 #include <unistd.h>
 
 #include "lang/session.h"
+#include "ui/journal.h"
 #include "ui/plain.h"
+#include "ui/plot.h"
+#include "ui/tui.h"
 
 static volatile sig_atomic_t interrupted;
 
@@ -24,6 +28,52 @@ static void on_sigint(int sig)
 		raise(SIGINT);
 	}
 	interrupted = 1;
+}
+
+/* While the journal replays, only errors are shown. */
+static void quiet_print(dva_frontend *fe, const char *text)
+{
+	(void)fe;
+	(void)text;
+}
+static void quiet_table(dva_frontend *fe, const dva_session *s, const dva_table *t)
+{
+	(void)fe;
+	(void)s;
+	(void)t;
+}
+
+/* --resume: replays the last session's journal, then journals on after it.
+ * A new interactive session starts a new journal. */
+static void start_journal(dva_session *s, dva_plain *plain, dva_journal *j, dva_run_opts *opts, int resume)
+{
+	dva_err e;
+	char path[4096];
+	if (dva_state_path("session.dva", path, sizeof path, &e) < 0) {
+		fprintf(stderr, "dva: %s: no journal\n", e.msg);
+		return;
+	}
+	if (resume) {
+		if (access(path, R_OK) != 0) {
+			fprintf(stderr, "dva: %s: no journal to resume\n", path);
+		} else {
+			dva_frontend q = plain->fe;
+			q.print = quiet_print;
+			q.table = quiet_table;
+			q.plot = NULL;
+			s->fe = &q;
+			dva_run_opts ro = { .keep_going = 1 };
+			int r = dva_run_file(s, path, &ro);
+			s->fe = &plain->fe;
+			fprintf(stderr, "dva: resumed %s%s\n", path, r ? " (with errors, see above)" : "");
+		}
+	}
+	if (dva_journal_open(j, path, resume, &e) < 0) {
+		fprintf(stderr, "dva: %s: the session is not journaled\n", e.msg);
+		return;
+	}
+	opts->journal = dva_journal_cmd;
+	opts->journal_data = j;
 }
 
 static void usage(FILE *f)
@@ -43,6 +93,9 @@ static void usage(FILE *f)
 
 int main(int argc, char **argv)
 {
+	/* the character set only (braille, UTF-8 in the workbench): numbers keep
+	 * the C locale's decimal point */
+	setlocale(LC_CTYPE, "");
 	dva_plain plain;
 	dva_plain_init(&plain);
 	dva_run_opts opts = {0};
@@ -88,8 +141,9 @@ int main(int argc, char **argv)
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = on_sigint;
 	sigaction(SIGINT, &sa, NULL);
-	(void)resume;
-	(void)no_tui;
+	dva_journal journal = { 0 };
+	if (resume || !any_script)
+		start_journal(s, &plain, &journal, &opts, resume);
 	int rc = 0;
 	if (any_script) {
 		for (int i = 1; i < argc && (rc == 0 || opts.keep_going); i++) {
@@ -107,11 +161,15 @@ int main(int argc, char **argv)
 				rc = 1;
 			interrupted = 0;
 		}
+	} else if (!no_tui && dva_tui_usable()) {
+		rc = dva_tui_run(s, &opts);
 	} else if (isatty(0)) {
 		rc = dva_prompt_run(s, &opts);
 	} else {
 		rc = dva_run_file(s, "-", &opts) == 1 ? 1 : 0;
 	}
+	dva_journal_close(&journal);
+	dva_ui_plot_shutdown();
 	dva_session_free(s);
 	return rc;
 }

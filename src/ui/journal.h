@@ -1,7 +1,6 @@
 /* Sessions that survive: the state directory ($XDG_STATE_HOME/dva, default
  * ~/.local/state/dva), the session journal (every successful command
- * appended and flushed, so a kill -9 loses nothing that finished) and atomic
- * file writes (temporary file in the same directory, then rename). */
+ * appended and flushed, so a kill -9 loses nothing that finished). */
 #ifndef DVA_UI_JOURNAL_H
 #define DVA_UI_JOURNAL_H
 
@@ -27,9 +26,5 @@ int dva_journal_open(dva_journal *j, const char *path, int append, dva_err *e);
  * Appends the command text as one line (continuations kept) and flushes. */
 void dva_journal_cmd(void *data, const char *cmd);
 void dva_journal_close(dva_journal *j);
-
-/* Writes n bytes to path atomically: a temporary file next to it, fsync,
- * rename. On failure path is untouched and e names it. */
-int dva_write_atomic(const char *path, const char *data, size_t n, dva_err *e);
 
 #endif

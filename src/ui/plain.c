@@ -1,5 +1,6 @@
 /* The plain frontend and the readline prompt. */
 #include "plain.h"
+#include "plot.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -42,6 +43,7 @@ void dva_plain_init(dva_plain *p)
 	p->fe.print = plain_print;
 	p->fe.error = plain_error;
 	p->fe.table = plain_table;
+	p->fe.plot = dva_ui_plot;
 	p->fe.data = p;
 }
 

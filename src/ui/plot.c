@@ -13,7 +13,7 @@
 #include <strings.h>
 
 #include "gnuplot.h"
-#include "journal.h"
+#include "../io/io.h"
 
 static dva_gp *gp;         /* the one gnuplot process, started on first use */
 static int gp_window;       /* a live window shows the session */
@@ -102,6 +102,14 @@ static int ends_with(const char *s, const char *ext)
 	return n >= k && !strcasecmp(s + n - k, ext);
 }
 
+static int write_text(FILE *f, const void *data, dva_err *e)
+{
+	const char *t = data;
+	if (fputs(t, f) == EOF)
+		return dva_err_set(e, "write failed");
+	return 0;
+}
+
 static int ascii_plot(dva_frontend *fe, dva_plot_data *d, const char *file, const char *title, int w, int h,
                       int utf8, char **text, dva_err *e)
 {
@@ -117,7 +125,7 @@ static int ascii_plot(dva_frontend *fe, dva_plot_data *d, const char *file, cons
 		return dva_err_set(e, "out of memory");
 	int rc = 0;
 	if (file) {
-		rc = dva_write_atomic(file, t, strlen(t), e);
+		rc = dva_write_atomic(file, write_text, t, e);
 		free(t);
 	} else if (text) {
 		*text = t;

@@ -176,7 +176,10 @@ static void box_title(tui *t, WINDOW *w, const char *title)
 	int h, wd;
 	getmaxyx(w, h, wd);
 	(void)h;
-	box(w, 0, 0);
+	if (t->utf8)
+		box(w, 0, 0);
+	else /* plain ASCII: no line-drawing set to go wrong */
+		wborder(w, '|', '|', '-', '-', '+', '+', '+', '+');
 	wattron(w, A_BOLD | (t->color ? COLOR_PAIR(C_TITLE) : 0));
 	char b[128];
 	snprintf(b, sizeof b, " %s ", title);
@@ -236,7 +239,7 @@ static void draw_curve(tui *t)
 	if (t->cursor >= 0) {
 		/* the readout is computed from a first draw's geometry: the geometry
 		 * does not depend on the title */
-		dva_plot_spec sp0 = { .width = wd, .height = h, .logx = t->pd.logx, .logy = 1, .utf8 = t->utf8,
+		dva_plot_spec sp0 = { .width = wd - 2, .height = h - 2, .logx = t->pd.logx, .logy = 1, .utf8 = t->utf8,
 		                      .title = " ", .legend = 1, .ylabel = t->pd.ylabel };
 		dva_canvas *c0 = dva_canvas_draw(&sp0, t->pd.s, t->pd.ns);
 		if (c0) {
@@ -252,12 +255,13 @@ static void draw_curve(tui *t)
 			dva_canvas_free(c0);
 		}
 	}
-	dva_plot_spec sp = { .width = wd, .height = h, .logx = t->pd.logx, .logy = 1, .band_lo = t->pd.band_lo,
+	dva_plot_spec sp = { .width = wd - 2, .height = h - 2, .logx = t->pd.logx, .logy = 1, .band_lo = t->pd.band_lo,
 	                     .band_hi = t->pd.band_hi, .title = title[0] ? title : " ", .xlabel = NULL,
 	                     .ylabel = t->pd.ylabel, .utf8 = t->utf8, .legend = 1 };
 	dva_canvas *c = dva_canvas_draw(&sp, t->pd.s, t->pd.ns);
+	box_title(t, w, "response");
 	if (!c) {
-		mvwaddstr(w, 0, 0, "(too small for the curve)");
+		mvwaddstr(w, 1, 1, "(too small for the curve)");
 		return;
 	}
 	for (int y = 0; y < c->h; y++)
@@ -269,7 +273,7 @@ static void draw_curve(tui *t)
 			if (t->cursor >= 0 && x == c->px + t->cursor && y >= c->py && y < c->py + c->ph)
 				a |= A_REVERSE;
 			wattrset(w, a);
-			mvwaddstr(w, y, x, cl->ch[0] == ' ' && a & A_REVERSE ? (t->utf8 ? "\u2502" : "|") : cl->ch);
+			mvwaddstr(w, y + 1, x + 1, cl->ch[0] == ' ' && a & A_REVERSE ? (t->utf8 ? "\u2502" : "|") : cl->ch);
 		}
 	wattrset(w, 0);
 	t->canvas = c;
@@ -292,7 +296,7 @@ static void draw_absorbers(tui *t)
 		return;
 	}
 	wattron(w, A_UNDERLINE);
-	put_clipped(w, 1, 1, "  name       node   f [Hz]    zeta     m [kg]     mu", wd - 2);
+	put_clipped(w, 1, 1, "  name     node   f [Hz]   zeta  m [kg]     mu", wd - 2);
 	wattroff(w, A_UNDERLINE);
 	if (t->sel >= s->na)
 		t->sel = s->na - 1;
@@ -304,7 +308,7 @@ static void draw_absorbers(tui *t)
 			snprintf(mu, sizeof mu, "%.4g", dva_mass_to_mu(s->model, (size_t)a->mode, a->m));
 		long label = s->model && a->node < s->model->nn ? s->model->nodes[a->node].label : -1;
 		char row[256];
-		snprintf(row, sizeof row, "%c %-10.10s %5ld %9.4g %8.4g %10.4g %6s%s", i == t->sel ? '>' : ' ', a->name,
+		snprintf(row, sizeof row, "%c %-7.7s %5ld %8.5g %6.3g %7.4g %6s%s", i == t->sel ? '>' : ' ', a->name,
 		         label, dva_absorber_freq(a), dva_absorber_zeta(a), a->m, mu, a->on ? "" : "  off");
 		int attr = i == t->sel ? (A_BOLD | (t->color ? COLOR_PAIR(C_SEL) : A_REVERSE)) : (a->on ? 0 : A_DIM);
 		wattron(w, attr);
@@ -389,7 +393,8 @@ static void draw_status(tui *t)
 	int n = 0;
 	if (s->model) {
 		const char *src = s->model->source;
-		const char *base = strrchr(src, '/');
+		/* a file name shows without its directory; a description as it is */
+		const char *base = strchr(src, ' ') ? NULL : strrchr(src, '/');
 		n += snprintf(b + n, sizeof b - n, " dva | %.40s: %zu modes, %zu nodes", base ? base + 1 : src,
 		              s->model->nm, s->model->nn);
 	} else

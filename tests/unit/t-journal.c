@@ -1,5 +1,4 @@
-/* The journal survives a kill -9 of the writer; atomic writes leave either
- * the old file or the new one and no temporary; the state directory follows
+/* The journal survives a kill -9 of the writer; the state directory follows
  * XDG_STATE_HOME. */
 #include <signal.h>
 #include <stdio.h>
@@ -80,21 +79,7 @@ int main(void)
 	       !strstr(j, "model sdof"),
 	   "a new journal starts empty");
 
-	snprintf(p, sizeof p, "%s/out.txt", dir);
-	ok(dva_write_atomic(p, "first\n", 6, &e) == 0 && !strcmp(slurp(p), "first\n"), "atomic write");
-	ok(dva_write_atomic(p, "second\n", 7, &e) == 0 && !strcmp(slurp(p), "second\n"), "atomic overwrite");
-	snprintf(p, sizeof p, "%s/no/such/dir/out.txt", dir);
-	ok(dva_write_atomic(p, "x", 1, &e) < 0 && strstr(e.msg, p), "missing directory named: %s", e.msg);
 	char cmd[512];
-	snprintf(cmd, sizeof cmd, "ls -a %s | grep -c tmp-", dir);
-	FILE *f = popen(cmd, "r");
-	int left = -1;
-	if (f) {
-		if (fscanf(f, "%d", &left) != 1)
-			left = -1;
-		pclose(f);
-	}
-	ok(left == 0, "no temporary files left");
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
 	if (system(cmd) != 0)
 		diag("cleanup failed");

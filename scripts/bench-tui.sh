@@ -1,0 +1,48 @@
+#!/bin/sh
+# Benchmark of the workbench: time from a nudge key to the finished redraw,
+# measured inside dva (DVA_TUI_TIMING: key read -> last doupdate), with dva
+# running in a private tmux server at 160x50 on a 240-mode plate, 8 absorbers
+# and 2000 frequencies. Prints the median, the 90th percentile and the worst.
+# Usage: scripts/bench-tui.sh [path/to/dva] [keys]
+DVA=${1:-${DVA:-src/dva}}
+NKEYS=${2:-60}
+command -v tmux >/dev/null 2>&1 || { echo "bench-tui: tmux not installed, skipped"; exit 0; }
+[ -x "$DVA" ] || { echo "bench-tui: $DVA not built"; exit 1; }
+DVA=$(cd "$(dirname "$DVA")" && pwd)/$(basename "$DVA")
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/dva-bench.XXXXXX")
+TM="tmux -u -L dvabench-$$ -f /dev/null"
+trap '$TM kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT INT TERM
+cat > "$tmp/setup.dva" <<'EOS'
+BENCH_SETUP
+EOS
+$TM new-session -d -s b -x 160 -y 50 \
+	"env XDG_STATE_HOME='$tmp/state' HOME='$tmp' TERM=screen-256color LC_ALL=C.UTF-8 DISPLAY= DVA_TUI_TIMING='$tmp/t' '$DVA'"
+screen() { $TM capture-pane -p -t b; }
+wait_for() {
+	end=$(($(date +%s) + $2))
+	while [ "$(date +%s)" -le "$end" ]; do screen | grep -qF -- "$1" && return 0; sleep 0.05; done
+	return 1
+}
+wait_for "dva>" 10 || { echo "bench-tui: the workbench did not start"; exit 1; }
+$TM send-keys -t b -l "source $tmp/setup.dva"; $TM send-keys -t b Enter
+wait_for "> t1" 60 || { echo "bench-tui: setup failed:"; screen | tail -15; exit 1; }
+modes=$(screen | grep -o 'modes ([0-9]*)' | head -1)
+sleep 0.5
+: > "$tmp/t"
+i=0
+while [ $i -lt "$NKEYS" ]; do
+	case $((i % 4)) in 0) k="]" ;; 1) k="[" ;; 2) k="}" ;; 3) k="{" ;; esac
+	$TM send-keys -t b "$k"
+	# wait for this key's redraw to be logged before the next one
+	end=$(($(date +%s) + 10))
+	while [ "$(wc -l < "$tmp/t")" -le $i ] && [ "$(date +%s)" -le "$end" ]; do sleep 0.01; done
+	i=$((i + 1))
+done
+$TM send-keys -t b -l "quit"; $TM send-keys -t b Enter
+sort -n "$tmp/t" | awk -v m="$modes" '
+	{ v[NR] = $1 }
+	END {
+		if (NR == 0) { print "bench-tui: no timings"; exit 1 }
+		printf "tui nudge -> redraw (%s, 8 absorbers, 2000 frequencies, 160x50): n=%d median %.2f ms  p90 %.2f ms  max %.2f ms\n",
+			m, NR, v[int((NR + 1) / 2)], v[int(NR * 0.9) > 0 ? int(NR * 0.9) : 1], v[NR]
+	}'

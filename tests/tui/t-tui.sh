@@ -1,0 +1,139 @@
+#!/bin/sh
+# The workbench through tmux: panes appear, typed commands fill them, a
+# nudge key changes the curve and the absorber, a resize keeps the layout,
+# help opens in the results pane, Ctrl-C stops a long job, quit exits 0, and
+# two screens whose content cannot vary match their golden copies.
+. "$DVA_SRCDIR/tests/tui/lib.sh"
+golden="$DVA_SRCDIR/tests/tui"
+
+# the region of the curve pane: rows 2..(upper) and the left 60% columns
+curve_of() { sed -n '2,24p' "$1" | cut -c1-72; }
+
+start 120 40 --
+wait_for "dva>" 10
+ok $? "the workbench starts with a prompt"
+wait_idle 5
+screen > "$tmp/start"
+for p in "absorbers" "modes" "results" "no model" "response"; do
+	grep -qF "$p" "$tmp/start"
+	ok $? "start screen shows '$p'"
+done
+if [ -n "$DVA_REGEN" ]; then cp "$tmp/start" "$golden/start.screen"; fi
+cmp -s "$tmp/start" "$golden/start.screen"
+ok $? "start screen matches the golden copy"
+[ $? -eq 0 ] || diff "$golden/start.screen" "$tmp/start" | sed 's/^/# /' | head -20
+
+type_line "model sdof freq 10Hz mass 100kg zeta 0.02"
+wait_for "1 modes" 10
+ok $? "status line shows the model"
+type_line "freq 5 15 points 800"
+type_line "dva add tmd node 1 mu 0.05 tune denhartog"
+wait_for "> tmd" 10
+ok $? "absorbers pane lists tmd, selected"
+wait_for "peak -" 10
+ok $? "status line shows the peak reduction"
+wait_idle 5
+screen > "$tmp/before"
+grep -q "⠁\|⠂\|⠄\|⡀\|⠈\|⠐\|⠠\|⢀\|⣿" "$tmp/before"
+ok $? "the curve is drawn in braille"
+f0=$(abs_row tmd < "$tmp/before" | awk '{print $2}')
+
+# five ] nudges: +1% each on the absorber's frequency
+for i in 1 2 3 4 5; do keys "]"; done
+wait_change "$tmp/before" 5
+wait_idle 5
+screen > "$tmp/after"
+f1=$(abs_row tmd < "$tmp/after" | awk '{print $2}')
+awk -v a="$f0" -v b="$f1" 'BEGIN { r = b / a; exit !(r > 1.05 && r < 1.052) }'
+ok $? "five ] raise the frequency by 1.01^5 ($f0 -> $f1 Hz)"
+curve_of "$tmp/before" > "$tmp/c0"
+curve_of "$tmp/after" > "$tmp/c1"
+! cmp -s "$tmp/c0" "$tmp/c1"
+ok $? "the curve changed after the nudge"
+grep -q "dva set tmd freq" "$XDG_STATE_HOME/dva/session.dva"
+ok $? "the nudge is journaled as a dva set command"
+
+# keys typed on a non-empty line are text, not nudges
+$TM send-keys -t "t$sess" -l "echo a]b"
+keys Enter
+wait_for "a]b" 5
+ok $? "] on a non-empty line is typed"
+screen | abs_row tmd | awk '{print $2}' > "$tmp/f2"
+[ "$(cat "$tmp/f2")" = "$f1" ]
+ok $? "and does not nudge"
+
+# resize: narrower than 100 columns drops the modes pane, back again restores it
+resize 90 30
+wait_gone "modes (1)" 5
+wait_idle 5
+screen > "$tmp/small"
+grep -qF "absorbers" "$tmp/small" && grep -qF "dva>" "$tmp/small" && grep -qF "1 modes" "$tmp/small"
+ok $? "at 90x30 the absorbers, status and prompt remain"
+[ "$(wc -l < "$tmp/small")" -le 30 ] && [ "$(widest < "$tmp/small")" -le 90 ]
+ok $? "nothing drawn outside 90x30"
+resize 120 40
+wait_for "modes (1)" 5
+ok $? "back at 120x40 the modes pane returns"
+
+type_line "help"
+wait_for "─ help ─" 5 || wait_for " help " 5
+ok $? "help opens in the results pane"
+
+type_line "quit"
+wait_exit 10
+ok $? "quit leaves the workbench"
+[ "$(cat "$tmp/exit" 2>/dev/null)" = "0" ]
+ok $? "exit status 0"
+
+# a golden screen in ASCII (LC_ALL=C): no braille, a fixed design
+rm -f "$XDG_STATE_HOME/dva/history"
+start 100 30 LC_ALL=C --
+wait_for "dva>" 10
+type_line "model sdof freq 10Hz mass 100kg zeta 0.02; freq 6 14 points 400; band 8 12"
+type_line "dva add tmd node 1 mu 0.05 tune denhartog"
+wait_for "> tmd" 10
+wait_idle 5
+screen > "$tmp/ascii"
+if [ -n "$DVA_REGEN" ]; then cp "$tmp/ascii" "$golden/ascii.screen"; fi
+! LC_ALL=C grep -q "$(printf '\342\240')\|$(printf '\342\241')\|$(printf '\342\242')\|$(printf '\342\243')" "$tmp/ascii"
+ok $? "ASCII locale: no braille"
+cmp -s "$tmp/ascii" "$golden/ascii.screen"
+ok $? "ASCII screen matches the golden copy"
+[ $? -eq 0 ] || diff "$golden/ascii.screen" "$tmp/ascii" | sed 's/^/# /' | head -20
+keys C-d
+wait_exit 10
+ok $? "Ctrl-D on an empty line leaves"
+
+# Ctrl-C during a long job: a sourced script of eight absorbers, each followed
+# by a solve on a 240-mode plate and a fine grid. Ctrl-C once the first
+# absorber is in: the script stops after the command that runs, what it did
+# so far stays, and the prompt answers.
+{
+	echo "model plate lx 2.4 ly 1.6 thickness 10mm nx 25 ny 17 modes 240"
+	echo "band 10 100; input node 180; output node 213; freq 1 400 points 60000"
+	k=0
+	for node in 213 207 113 205 107 105 204 212; do
+		k=$((k + 1))
+		echo "dva add t$k node $node mu 0.01 tune denhartog mode $k"
+		echo "solve"
+	done
+} > "$tmp/long.dva"
+start 120 40 --
+wait_for "dva>" 10
+type_line "source $tmp/long.dva"
+wait_for " t1 " 60
+keys C-c
+wait_for "interrupted" 60
+ok $? "Ctrl-C stops the sourced job"
+wait_idle 30
+screen > "$tmp/int"
+grep -qF " t1 " "$tmp/int" && ! grep -qF " t8 " "$tmp/int"
+ok $? "the absorbers added before Ctrl-C are kept, the rest never ran"
+type_line "echo still-here"
+wait_for "still-here" 20
+ok $? "the prompt answers after the interrupt"
+type_line "quit"
+wait_exit 20
+ok $? "quit after the interrupt"
+
+done_testing
