@@ -1,0 +1,663 @@
+/* Comfort commands: load signal, signal (summary, synth, save), weighting and
+ * comfort (EN 12299 / UIC 513 N_MV, N_VA, N_VD, Cc; Sperling; ISO 2631-1),
+ * bare against with absorbers when the signal goes through the model. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../io/signal-io.h"
+#include "cmdutil.h"
+#include "comfort-session.h"
+
+/* ---- load signal ---- */
+
+/* Splits a comma list into at most max words of up to 63 characters. */
+static size_t split_list(const char *s, char (*w)[64], size_t max)
+{
+	size_t n = 0;
+	while (s && *s && n < max) {
+		size_t l = strcspn(s, ",");
+		snprintf(w[n++], 64, "%.*s", (int)(l < 63 ? l : 63), s);
+		s += l;
+		if (*s == ',')
+			s++;
+	}
+	return n;
+}
+
+/* Checks a new signal: every channel long enough, finite, distinct axes per place. */
+static int check_signal(dva_ctx *c, const dva_signal *g, const char *key)
+{
+	for (size_t k = 0; k < g->naxes; k++) {
+		char what[700];
+		snprintf(what, sizeof what, "%s: channel %zu (%s)", g->source, k + 1, g->name[k]);
+		if (dva_comfort_check(g->data + k * g->n, g->n, g->rate, what, c->e))
+			return dva_fail(c, key, "%s", c->e->msg);
+		for (size_t q = 0; q < k; q++)
+			if (g->axis[q] == g->axis[k] && dva_signal_place(g, q) == dva_signal_place(g, k))
+				return dva_fail(c, key, "%s: channels %zu (%s) and %zu (%s) are both axis %c at the same place: give "
+				                        "each its own axis (axis x,y,z)", g->source, q + 1, g->name[q], k + 1,
+				                g->name[k], g->axis[k]);
+	}
+	return 0;
+}
+
+static void signal_summary(dva_session *s, const char *verb)
+{
+	const dva_signal *g = s->signal;
+	char axes[64] = "";
+	for (size_t k = 0; k < g->naxes; k++) {
+		char one[16];
+		char pl = dva_signal_place(g, k);
+		snprintf(one, sizeof one, "%s%s%c", k ? ", " : "", pl == 'A' ? "seat " : pl == 'D' ? "back " : "", g->axis[k]);
+		strncat(axes, one, sizeof axes - strlen(axes) - 1);
+	}
+	dva_out(s, "%s %s: %zu channel%s (%s), %.6g Hz, %.6g s, at %s\n", verb, g->source, g->naxes,
+	        g->naxes == 1 ? "" : "s", axes, g->rate, (double)g->n / g->rate, g->at_output ? "output" : "input");
+}
+
+static int exec_load_signal(dva_ctx *c)
+{
+	dva_signal_opts o;
+	dva_signal_opts_init(&o);
+	const char *path = dva_str(c, "file", NULL);
+	o.format = dva_str(c, "format", NULL);
+	char cols[DVA_MAX_AXES][64], axes[DVA_MAX_AXES][64];
+	size_t nc = split_list(dva_str(c, "column", NULL), cols, DVA_MAX_AXES);
+	for (size_t k = 0; k < nc; k++)
+		o.columns[k] = cols[k];
+	o.rate = dva_num(c, "rate", 0);
+	size_t na = split_list(dva_str(c, "axis", NULL), axes, DVA_MAX_AXES);
+	for (size_t k = 0; k < na; k++) {
+		if (strlen(axes[k]) != 1 || !strchr("xyz", axes[k][0]))
+			return dva_fail(c, "axis", "axis '%s': give x, y or z (a comma list for several columns)", axes[k]);
+		o.axis[k] = axes[k][0];
+	}
+	o.at_output = !strcmp(dva_str(c, "at", "input"), "output");
+	dva_signal *g = dva_io_load_signal(path, &o, c->e);
+	if (!g)
+		return dva_fail(c, "file", "%s", c->e->msg);
+	if (na && na != g->naxes) {
+		size_t n = g->naxes;
+		dva_signal_free(g);
+		return dva_fail(c, "axis", "%zu axes for %zu channels: give one axis per channel", na, n);
+	}
+	double scale = dva_num(c, "scale", 1);
+	for (size_t i = 0; i < g->n * g->naxes; i++)
+		g->data[i] *= scale;
+	if (check_signal(c, g, "file")) {
+		dva_signal_free(g);
+		return -1;
+	}
+	dva_session_set_signal(c->s, g);
+	signal_summary(c->s, "signal");
+	return 0;
+}
+
+static const dva_argspec load_signal_args[] = {
+	{.key = "file", .type = ARG_FILE, .flags = ARG_POSITIONAL | ARG_REQUIRED, .meta = "FILE"},
+	{.key = "column", .type = ARG_WORD, .meta = "C[,C...]"},
+	{.key = "rate", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = 1e9, .flags = ARG_EXCL_LO, .meta = "HZ"},
+	{.key = "axis", .type = ARG_WORD, .meta = "z|y|x[,...]"},
+	{.key = "at", .type = ARG_CHOICE, .choices = "input|output"},
+	{.key = "format", .type = ARG_CHOICE, .choices = "csv|wav|uff"},
+	{.key = "scale", .type = ARG_NUM, .dim = "", .lo = 0, .hi = INFINITY, .flags = ARG_EXCL_LO, .meta = "K"},
+	{0},
+};
+
+const dva_cmd_entry cmd_load_signal_entry = {
+	.name = "load signal",
+	.summary = "load an acceleration signal (CSV, WAV, UFF 58) for comfort",
+	.help = "Accelerations in m/s^2 (CSV headers may give a unit: az [mm/s^2], [g]).\n"
+	        "column: numbers (from 1) or header names, comma-separated: column az or column 2,3,4.\n"
+	        "rate: the sampling rate when the file has no time column (t, time) and no '# rate HZ'.\n"
+	        "axis: one per channel; by default from a name ending in x/y/z (az, floor-z), else z for\n"
+	        "one channel and x,y,z for three. Channels named seat-... are on the seat pan, back-... on\n"
+	        "the backrest (for N_VA), all others on the floor.\n"
+	        "at input (default): measured at the input nodes (the air springs); `comfort` carries it\n"
+	        "through the model to the output node, without and with the absorbers. at output:\n"
+	        "measured on the floor, evaluated as it is.\n"
+	        "scale K multiplies every sample (a WAV file holds +-1 at full scale: K is m/s^2 there).\n"
+	        "WAV needs dva built with libsndfile; UFF takes the time series of datasets 58/58b.",
+	.args = load_signal_args,
+	.flags = CMD_LONG,
+	.exec = exec_load_signal,
+};
+
+/* ---- signal, signal synth, signal save ---- */
+
+static int need_signal(dva_ctx *c)
+{
+	if (!c->s->signal)
+		return dva_fail(c, NULL, "no signal: 'load signal FILE' or 'signal synth ...'");
+	return 0;
+}
+
+static int exec_signal(dva_ctx *c)
+{
+	if (need_signal(c))
+		return -1;
+	const dva_signal *g = c->s->signal;
+	char title[600];
+	snprintf(title, sizeof title, "signal %s: %.6g Hz, %zu samples (%.6g s), at %s", g->source, g->rate, g->n,
+	         (double)g->n / g->rate, g->at_output ? "output" : "input");
+	static const char *const head[] = {"channel", "name", "place", "axis", "rms", "peak", "mean"};
+	dva_table *t = dva_table_new(title, 7, head);
+	for (size_t k = 0; k < g->naxes; k++) {
+		const double *x = g->data + k * g->n;
+		double s2 = 0, pk = 0, m = 0;
+		for (size_t i = 0; i < g->n; i++) {
+			s2 += x[i] * x[i];
+			m += x[i];
+			pk = fmax(pk, fabs(x[i]));
+		}
+		size_t r = dva_table_row(t);
+		char pl = dva_signal_place(g, k);
+		dva_table_set(t, r, 0, "%zu", k + 1);
+		dva_table_set(t, r, 1, "%s", g->name[k]);
+		dva_table_set(t, r, 2, "%s", pl == 'A' ? "seat" : pl == 'D' ? "backrest" : "floor");
+		dva_table_set(t, r, 3, "%c", g->axis[k]);
+		dva_table_num(t, r, 4, sqrt(s2 / (double)g->n));
+		dva_table_num(t, r, 5, pk);
+		dva_table_num(t, r, 6, m / (double)g->n);
+	}
+	dva_emit_table(c->s, t);
+	dva_table_free(t);
+	return 0;
+}
+
+static const dva_argspec signal_args[] = {{0}};
+
+const dva_cmd_entry cmd_signal_entry = {
+	.name = "signal",
+	.summary = "the loaded signal: channels, rms, peak",
+	.help = "Accelerations in m/s^2. See also 'load signal', 'signal synth', 'signal save'.",
+	.args = signal_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = exec_signal,
+};
+
+static int exec_signal_synth(dva_ctx *c)
+{
+	double fs = dva_num(c, "rate", 1024), dur = dva_num(c, "duration", 300);
+	double n = floor(dur * fs + 0.5);
+	if (n > 1e8)
+		return dva_fail(c, "duration", "%.0f samples is too many (at most 1e8)", n);
+	dva_psd_shape sh;
+	double *tf = NULL, *tS = NULL;
+	size_t tn = 0;
+	const char *psdfile = dva_str(c, "psd", NULL);
+	const char *shape = dva_str(c, "shape", "hsr350");
+	if (psdfile) {
+		if (dva_io_load_psd_table(psdfile, &tf, &tS, &tn, c->e) || dva_psd_shape_table(&sh, tf, tS, tn, c->e)) {
+			free(tf);
+			free(tS);
+			return dva_fail(c, "psd", "%s", c->e->msg);
+		}
+		if (dva_has(c, "rms")) {
+			double ms = dva_psd_shape_ms(&sh, fs / 2), r = dva_num(c, "rms", 0);
+			if (!(ms > 0)) {
+				free(tf);
+				free(tS);
+				return dva_fail(c, "psd", "the PSD table is zero below %g Hz", fs / 2);
+			}
+			sh.scale = r * r / ms;
+		}
+	} else if (dva_psd_shape_init(&sh, shape, dva_num(c, "lo", 0.5), dva_num(c, "hi", 80), dva_num(c, "rms", 0.3),
+	                              fs, c->e))
+		return dva_fail(c, !strcmp(shape, "band") ? "lo" : "shape", "%s", c->e->msg);
+	dva_signal *g = dva_signal_new((size_t)n, 1, fs, c->e);
+	if (!g || dva_signal_synth(&sh, fs, (size_t)n, (uint64_t)dva_num(c, "seed", 1), g->data, c->e)) {
+		dva_signal_free(g);
+		free(tf);
+		free(tS);
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	}
+	free(tf);
+	free(tS);
+	const char *ax = dva_str(c, "axis", "z");
+	g->axis[0] = ax[0];
+	snprintf(g->name[0], sizeof g->name[0], "a%c", ax[0]);
+	g->at_output = !strcmp(dva_str(c, "at", "input"), "output");
+	if (psdfile)
+		snprintf(g->source, sizeof g->source, "synth psd %s seed %.0f", psdfile, dva_num(c, "seed", 1));
+	else
+		snprintf(g->source, sizeof g->source, "synth %s seed %.0f", shape, dva_num(c, "seed", 1));
+	if (check_signal(c, g, "duration")) {
+		dva_signal_free(g);
+		return -1;
+	}
+	dva_session_set_signal(c->s, g);
+	signal_summary(c->s, "signal");
+	return 0;
+}
+
+static const dva_argspec signal_synth_args[] = {
+	{.key = "shape", .type = ARG_CHOICE, .choices = "hsr350|band", .group = "psd"},
+	{.key = "psd", .type = ARG_FILE, .group = "psd", .meta = "FILE.csv"},
+	{.key = "lo", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY, .meta = "HZ"},
+	{.key = "hi", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY, .flags = ARG_EXCL_LO, .meta = "HZ"},
+	{.key = "rms", .type = ARG_NUM, .dim = "", .lo = 0, .hi = 1e4, .flags = ARG_EXCL_LO, .meta = "M/S2"},
+	{.key = "duration", .type = ARG_NUM, .dim = "s", .lo = 0, .hi = 1e7, .flags = ARG_EXCL_LO, .meta = "S"},
+	{.key = "rate", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = 1e7, .flags = ARG_EXCL_LO, .meta = "HZ"},
+	{.key = "seed", .type = ARG_INT, .lo = 0, .hi = 9e15, .meta = "N"},
+	{.key = "axis", .type = ARG_CHOICE, .choices = "z|y|x"},
+	{.key = "at", .type = ARG_CHOICE, .choices = "input|output"},
+	{0},
+};
+
+const dva_cmd_entry cmd_signal_synth_entry = {
+	.name = "signal synth",
+	.summary = "a seeded Gaussian acceleration from a PSD (table or shape)",
+	.help = "shape hsr350 (default): car-body vertical acceleration above the air springs at\n"
+	        "350 km/h, a documented plausible spectrum (see dva(5)); shape band: flat from lo to hi\n"
+	        "(default 0.5 .. 80 Hz). rms sets the rms in m/s^2 (default 0.3); psd FILE.csv reads a\n"
+	        "table of f (Hz) and PSD ((m/s^2)^2/Hz), interpolated log-log (rms rescales it).\n"
+	        "duration (default 300 s), rate (default 1024 Hz), seed (default 1): the same seed\n"
+	        "gives the same signal. The signal replaces the loaded one, at input unless at output.",
+	.args = signal_synth_args,
+	.flags = CMD_LONG,
+	.exec = exec_signal_synth,
+};
+
+static int exec_signal_save(dva_ctx *c)
+{
+	if (need_signal(c))
+		return -1;
+	double unit = !strcmp(dva_str(c, "units", "m/s^2"), "mm/s^2") ? 1e-3 : 1;
+	int digits = (int)dva_num(c, "digits", 6);
+	if (dva_io_write_signal_csv(c->s->signal, dva_str(c, "file", NULL), digits, unit, c->e))
+		return dva_fail(c, "file", "%s", c->e->msg);
+	return 0;
+}
+
+static const dva_argspec signal_save_args[] = {
+	{.key = "file", .type = ARG_FILE, .flags = ARG_POSITIONAL | ARG_REQUIRED, .meta = "FILE.csv"},
+	{.key = "units", .type = ARG_CHOICE, .choices = "m/s^2|mm/s^2"},
+	{.key = "digits", .type = ARG_INT, .lo = 1, .hi = 17, .meta = "N"},
+	{0},
+};
+
+const dva_cmd_entry cmd_signal_save_entry = {
+	.name = "signal save",
+	.summary = "write the loaded signal as CSV",
+	.help = "A '# rate HZ' comment, a header of channel names with their unit, one row per sample\n"
+	        "with N significant digits (default 6). 'load signal' reads it back.",
+	.args = signal_save_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = exec_signal_save,
+};
+
+/* ---- weighting ---- */
+
+static int exec_weighting(dva_ctx *c)
+{
+	dva_wkind k;
+	if (dva_weighting_parse(dva_str(c, "name", "wb"), &k, c->e))
+		return dva_fail(c, "name", "%s", c->e->msg);
+	const dva_argval *at = dva_arg(c, "at");
+	double bands[40];
+	const double *f = bands;
+	size_t nf = 0;
+	if (at) {
+		f = at->list;
+		nf = at->nlist;
+	} else {
+		for (int b = -3; b <= 20; b++)
+			bands[nf++] = pow(10, b / 10.0); /* third-octave band centres 0.5 .. 100 Hz */
+	}
+	char title[160];
+	snprintf(title, sizeof title, "%s: %s", dva_weighting_name(k), dva_weighting_source(k));
+	static const char *const head[] = {"f_hz", "gain", "gain_db", "phase_deg"};
+	dva_table *t = dva_table_new(title, 4, head);
+	for (size_t i = 0; i < nf; i++) {
+		double complex W = dva_weighting_response(k, f[i]);
+		size_t r = dva_table_row(t);
+		dva_table_set(t, r, 0, "%.6g", f[i]);
+		dva_table_set(t, r, 1, "%.5g", cabs(W));
+		dva_table_set(t, r, 2, "%.3f", 20 * log10(cabs(W)));
+		dva_table_set(t, r, 3, "%.2f", carg(W) * 180 / M_PI);
+	}
+	dva_emit_table(c->s, t);
+	dva_table_free(t);
+	return 0;
+}
+
+static const dva_argspec weighting_args[] = {
+	{.key = "name", .type = ARG_CHOICE, .choices = "wb|wb-iso|wc|wd|wk|sperling-z|sperling-y",
+	 .flags = ARG_POSITIONAL | ARG_REQUIRED},
+	{.key = "at", .type = ARG_LIST, .dim = "Hz", .lo = 0, .hi = 1e6, .flags = ARG_EXCL_LO, .meta = "FREQS"},
+	{0},
+};
+
+const dva_cmd_entry cmd_weighting_entry = {
+	.name = "weighting",
+	.summary = "gain table of a comfort weighting",
+	.help = "wb: Wb of EN 12299 (rail vertical); wb-iso: Wb of ISO 2631-4 / ISO 8041; wc, wd, wk:\n"
+	        "ISO 2631-1; sperling-z, sperling-y: Sperling's B_z, B_y. The exact analog response\n"
+	        "W = K Hh Hl Ht Hs at the frequencies given (default: third-octave centres 0.5 .. 100 Hz).",
+	.args = weighting_args,
+	.flags = CMD_NOJOURNAL,
+	.exec = exec_weighting,
+};
+
+/* ---- comfort ---- */
+
+typedef const char *(*scale_fn)(double);
+
+typedef struct ctab {
+	dva_table *t;
+	int two; /* bare and with absorbers, or one measured value */
+} ctab;
+
+static ctab ctab_new(const char *title, int two)
+{
+	static const char *const h2[] = {"quantity", "bare", "bare_scale", "dva", "dva_scale", "change_pct"};
+	static const char *const h1[] = {"quantity", "value", "scale"};
+	ctab c = {two ? dva_table_new(title, 6, h2) : dva_table_new(title, 3, h1), two};
+	return c;
+}
+
+static void crow(ctab *c, const char *q, double b, double d, scale_fn sc)
+{
+	size_t r = dva_table_row(c->t);
+	dva_table_set(c->t, r, 0, "%s", q);
+	dva_table_set(c->t, r, 1, "%.4f", b);
+	dva_table_set(c->t, r, 2, "%s", sc ? sc(b) : "");
+	if (!c->two)
+		return;
+	dva_table_set(c->t, r, 3, "%.4f", d);
+	dva_table_set(c->t, r, 4, "%s", sc ? sc(d) : "");
+	if (b != 0)
+		dva_table_set(c->t, r, 5, "%+.2f", 100 * (d - b) / b);
+}
+
+static const double *chan(const dva_signal *g, char place, char ax)
+{
+	for (size_t k = 0; k < g->naxes; k++)
+		if (g->axis[k] == ax && dva_signal_place(g, k) == place)
+			return g->data + k * g->n;
+	return NULL;
+}
+
+static void zone_label(char *buf, size_t len, const char *what, const dva_index *ix, size_t k)
+{
+	double t0 = (double)k * DVA_COMFORT_ZONE * DVA_COMFORT_BLOCK, t1 = t0 + (double)ix->zblocks[k] * DVA_COMFORT_BLOCK;
+	snprintf(buf, len, "%s zone %zu (%.0f-%.0f s%s)", what, k + 1, t0, t1,
+	         ix->zblocks[k] < DVA_COMFORT_ZONE ? ", partial" : "");
+}
+
+static int weighted(const double *a, size_t n, double fs, dva_wkind w, double **aw, dva_err *e)
+{
+	*aw = malloc(n * sizeof **aw);
+	if (!*aw)
+		return dva_err_set(e, "out of memory");
+	if (dva_weighting_apply(w, a, n, fs, DVA_WM_AUTO, *aw, NULL, e)) {
+		free(*aw);
+		return -1;
+	}
+	return 0;
+}
+
+static int comfort_nmv(dva_ctx *c, const double *yb, const double *yd, dva_wkind wz, ctab *t)
+{
+	const dva_signal *g = c->s->signal;
+	dva_index ib = {0}, id = {0};
+	dva_comfort_chan cb = {.zp = yb, .n = g->n, .fs = g->rate, .wz = wz};
+	if (!t->two) {
+		cb.xp = chan(g, 'P', 'x');
+		cb.yp = chan(g, 'P', 'y');
+	}
+	if (dva_comfort_nmv(&cb, &ib, c->e))
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	if (t->two) {
+		dva_comfort_chan cd = cb;
+		cd.zp = yd;
+		if (dva_comfort_nmv(&cd, &id, c->e)) {
+			dva_index_free(&ib);
+			return dva_fail(c, NULL, "%s", c->e->msg);
+		}
+	}
+	char q[96];
+	int three = ib.axes > 1;
+	for (size_t k = 0; k < ib.nz; k++) {
+		if (three) {
+			zone_label(q, sizeof q, "N_MV", &ib, k);
+			crow(t, q, ib.zone[k], 0, dva_scale_nmv);
+		}
+		zone_label(q, sizeof q, "N_MV,z = 6 a_ZP95", &ib, k);
+		crow(t, q, ib.zone_z[k], t->two ? id.zone_z[k] : 0, dva_scale_nmv);
+	}
+	if (three)
+		crow(t, "N_MV (mean of complete zones)", ib.value, 0, dva_scale_nmv);
+	crow(t, "N_MV,z (mean of complete zones)", ib.value_z, t->two ? id.value_z : 0, dva_scale_nmv);
+	crow(t, "a_ZP95 Wb, m/s^2", ib.value_z / 6, t->two ? id.value_z / 6 : 0, NULL);
+	dva_index_free(&ib);
+	dva_index_free(&id);
+	return 0;
+}
+
+static int comfort_sperling(dva_ctx *c, const double *yb, const double *yd, ctab *t)
+{
+	const dva_signal *g = c->s->signal;
+	const double *ch[2][2] = {{yb, yd}, {t->two ? NULL : chan(g, 'P', 'y'), NULL}};
+	for (int lat = 0; lat < 2; lat++) {
+		if (!ch[lat][0])
+			continue;
+		double fb, fd = 0, sb, sd = 0;
+		if (dva_sperling_filter(ch[lat][0], g->n, g->rate, lat, &fb, c->e) ||
+		    dva_sperling_spectral(ch[lat][0], g->n, g->rate, lat, &sb, c->e) ||
+		    (t->two && (dva_sperling_filter(ch[lat][1], g->n, g->rate, lat, &fd, c->e) ||
+		                dva_sperling_spectral(ch[lat][1], g->n, g->rate, lat, &sd, c->e))))
+			return dva_fail(c, NULL, "%s", c->e->msg);
+		crow(t, lat ? "Wz lateral, filter form (B_y)" : "Wz vertical, filter form (B_z)", fb, fd, dva_scale_sperling);
+		crow(t, lat ? "Wz lateral, spectral form" : "Wz vertical, spectral form", sb, sd, dva_scale_sperling);
+	}
+	return 0;
+}
+
+static int comfort_iso(dva_ctx *c, const double *yb, const double *yd, ctab *t)
+{
+	const dva_signal *g = c->s->signal;
+	const double *ch[3][2] = {{t->two ? NULL : chan(g, 'P', 'x'), NULL}, {t->two ? NULL : chan(g, 'P', 'y'), NULL},
+	                          {yb, yd}};
+	double tot[2] = {0, 0};
+	for (int a = 0; a < 3; a++) {
+		if (!ch[a][0])
+			continue;
+		dva_wkind w = a == 2 ? DVA_W_WK : DVA_W_WD;
+		dva_iso2631 r[2] = {{0}};
+		for (int j = 0; j < 1 + t->two; j++) {
+			double *aw;
+			if (weighted(ch[a][j], g->n, g->rate, w, &aw, c->e))
+				return dva_fail(c, NULL, "%s", c->e->msg);
+			dva_iso2631_eval(aw, g->n, g->rate, &r[j]);
+			tot[j] += r[j].rms * r[j].rms;
+			free(aw);
+		}
+		char q[64];
+		snprintf(q, sizeof q, "a_w %c (%s), m/s^2", "xyz"[a], a == 2 ? "Wk" : "Wd");
+		crow(t, q, r[0].rms, r[1].rms, dva_scale_iso2631);
+		snprintf(q, sizeof q, "VDV %c, m/s^1.75", "xyz"[a]);
+		crow(t, q, r[0].vdv, r[1].vdv, NULL);
+		snprintf(q, sizeof q, "crest factor %c", "xyz"[a]);
+		crow(t, q, r[0].crest, r[1].crest, NULL);
+	}
+	if (!t->two && (ch[0][0] || ch[1][0]))
+		crow(t, "a_v = sqrt(sum a_w^2), m/s^2", sqrt(tot[0]), 0, dva_scale_iso2631);
+	return 0;
+}
+
+static int comfort_nva_nvd(dva_ctx *c, int nva, dva_wkind wz, ctab *t)
+{
+	const dva_signal *g = c->s->signal;
+	if (t->two)
+		return dva_fail(c, "method", "%s needs floor, seat and backrest channels measured on board: load the "
+		                             "signal 'at output' (through the model only the vertical floor axis is known)",
+		                nva ? "N_VA" : "N_VD");
+	dva_comfort_chan ch = {.xp = chan(g, 'P', 'x'), .yp = chan(g, 'P', 'y'), .zp = chan(g, 'P', 'z'),
+	                       .ya = chan(g, 'A', 'y'), .za = chan(g, 'A', 'z'), .xd = chan(g, 'D', 'x'),
+	                       .n = g->n, .fs = g->rate, .wz = wz};
+	dva_index ix;
+	if ((nva ? dva_comfort_nva : dva_comfort_nvd)(&ch, &ix, c->e))
+		return dva_fail(c, "method", "%s", c->e->msg);
+	char q[96];
+	for (size_t k = 0; k < ix.nz; k++) {
+		zone_label(q, sizeof q, nva ? "N_VA" : "N_VD", &ix, k);
+		crow(t, q, ix.zone[k], 0, dva_scale_nmv);
+	}
+	crow(t, nva ? "N_VA (mean of complete zones)" : "N_VD (mean of complete zones)", ix.value, 0, dva_scale_nmv);
+	dva_index_free(&ix);
+	return 0;
+}
+
+static int comfort_cc(dva_ctx *c, const double *yb, const double *yd, dva_wkind wz)
+{
+	const dva_signal *g = c->s->signal;
+	int two = !g->at_output;
+	const double *ch[3];
+	dva_wkind w[3];
+	const char *name[3];
+	size_t nch = 0;
+	if (two) {
+		ch[0] = yb, ch[1] = yd, w[0] = w[1] = wz, name[0] = "cc_z_bare", name[1] = "cc_z_dva";
+		nch = 2;
+	} else {
+		static const char *const nm[3] = {"cc_x", "cc_y", "cc_z"};
+		for (int a = 0; a < 3; a++) {
+			const double *p = chan(g, 'P', "xyz"[a]);
+			if (p) {
+				ch[nch] = p;
+				w[nch] = a == 2 ? wz : DVA_W_WD;
+				name[nch++] = nm[a];
+			}
+		}
+	}
+	const char *head[4] = {"t_s"};
+	for (size_t k = 0; k < nch; k++)
+		head[k + 1] = name[k];
+	dva_table *t = dva_table_new("continuous comfort Cc(t): running 5 s rms of the weighted acceleration, m/s^2 "
+	                             "(x, y: Wd; z: Wb)", nch + 1, head);
+	double *tt[3] = {0}, *cc[3] = {0};
+	size_t nt = 0;
+	int rc = 0;
+	for (size_t k = 0; k < nch && !rc; k++)
+		rc = dva_comfort_cc(ch[k], g->n, g->rate, w[k], 1, &tt[k], &cc[k], &nt, c->e);
+	if (!rc) {
+		for (size_t i = 0; i < nt; i++) {
+			size_t r = dva_table_row(t);
+			dva_table_set(t, r, 0, "%.6g", tt[0][i]);
+			for (size_t k = 0; k < nch; k++)
+				dva_table_set(t, r, k + 1, "%.5g", cc[k][i]);
+		}
+		dva_emit_table(c->s, t);
+	}
+	for (size_t k = 0; k < 3; k++) {
+		free(tt[k]);
+		free(cc[k]);
+	}
+	dva_table_free(t);
+	return rc ? dva_fail(c, NULL, "%s", c->e->msg) : 0;
+}
+
+static int exec_comfort(dva_ctx *c)
+{
+	if (need_signal(c))
+		return -1;
+	dva_session *s = c->s;
+	const dva_signal *g = s->signal;
+	const char *method = dva_str(c, "method", "nmv");
+	dva_wkind wz = !strcmp(dva_str(c, "vertical", "wb"), "wb-iso") ? DVA_W_WB_ISO : DVA_W_WB;
+	int two = !g->at_output;
+	double *yb = NULL, *yd = NULL;
+	dva_xfer_info ib = {0}, id = {0};
+	size_t non = 0;
+	for (size_t i = 0; i < s->na; i++)
+		non += s->abs[i].on != 0;
+	if (two) {
+		if (dva_need_model(c))
+			return -1;
+		if (dva_comfort_carry(s, s->abs, 0, &yb, &ib, c->e) || dva_comfort_carry(s, s->abs, s->na, &yd, &id, c->e)) {
+			free(yb);
+			return dva_fail(c, NULL, "%s", c->e->msg);
+		}
+	} else {
+		const double *z = chan(g, 'P', 'z');
+		yb = z ? malloc(g->n * sizeof *yb) : NULL;
+		if (yb)
+			memcpy(yb, z, g->n * sizeof *yb);
+		else if (strcmp(method, "nva") && strcmp(method, "nvd"))
+			return dva_fail(c, NULL, "the signal has no vertical floor channel (axis z)");
+	}
+	int rc = 0;
+	if (!strcmp(method, "cc")) {
+		rc = comfort_cc(c, yb, yd, wz);
+	} else {
+		char title[700];
+		dva_excitation x = {0};
+		if (two)
+			dva_comfort_excitation(s, &x, c->e);
+		if (two)
+			snprintf(title, sizeof title, "comfort (%s) at output node %ld from %s at the input, %zu absorber%s on",
+			         method, s->model->nodes[x.out].label, g->source, non, non == 1 ? "" : "s");
+		else
+			snprintf(title, sizeof title, "comfort (%s) of %s, measured at the output", method, g->source);
+		ctab t = ctab_new(title, two);
+		if (!strcmp(method, "nmv"))
+			rc = comfort_nmv(c, yb, yd, wz, &t);
+		else if (!strcmp(method, "sperling"))
+			rc = comfort_sperling(c, yb, yd, &t);
+		else if (!strcmp(method, "iso2631"))
+			rc = comfort_iso(c, yb, yd, &t);
+		else
+			rc = comfort_nva_nvd(c, !strcmp(method, "nva"), wz, &t);
+		if (!rc)
+			dva_emit_table(s, t.t);
+		dva_table_free(t.t);
+		if (!rc && two)
+			dva_out(s, "note: through the model only the vertical floor axis is known; 5 s rms blocks, 95th "
+			           "percentile per 5 min zone; impulse response %zu samples (%.3g s)\n",
+			        id.m, (double)id.m / g->rate);
+		if (!rc && !strcmp(method, "sperling"))
+			dva_out(s, "note: the spectral form sums the FFT lines of the whole record (0.5 .. 40 Hz) and depends "
+			           "on the frequency resolution; the filter form does not\n");
+	}
+	free(yb);
+	free(yd);
+	return rc;
+}
+
+static const dva_argspec comfort_args[] = {
+	{.key = "method", .type = ARG_CHOICE, .choices = "nmv|nva|nvd|cc|sperling|iso2631"},
+	{.key = "vertical", .type = ARG_CHOICE, .choices = "wb|wb-iso"},
+	{0},
+};
+
+const dva_cmd_entry cmd_comfort_entry = {
+	.name = "comfort",
+	.summary = "ride comfort of the loaded signal: bare vs with absorbers",
+	.help = "A signal 'at input' (the air springs) is carried to the output node through the model's\n"
+	        "transmissibility (FFT, linear convolution without wrap-around) without and with the\n"
+	        "absorbers that are on; a signal 'at output' is evaluated as measured.\n"
+	        "Procedure (EN 12299 / UIC 513): weighted acceleration (causal biquads, or the exact\n"
+	        "analog weighting in the frequency domain at low rates), rms over consecutive 5 s blocks,\n"
+	        "95th and 50th percentiles over each 5 min zone (60 blocks; a shorter remainder is a\n"
+	        "partial zone), percentile by linear interpolation at rank 1 + p(n-1)/100 of the sorted\n"
+	        "blocks; the headline is the mean over complete zones.\n"
+	        "  nmv: N_MV = 6 sqrt(a_XP95^2 + a_YP95^2 + a_ZP95^2) (x, y: Wd; z: Wb) and the\n"
+	        "       vertical-only N_MV,z = 6 a_ZP95^Wb (the paper's index). Scale: < 1 very\n"
+	        "       comfortable, 1-2 comfortable, 2-4 medium, 4-5 uncomfortable, > 5 very uncomfortable.\n"
+	        "  nva: seated, N_VA = 4 a_ZP95^Wb + 2 sqrt(a_YA95^Wd^2 + a_ZA95^Wb^2) + 4 a_XD95^Wc\n"
+	        "       (channels seat-y, seat-z, back-x and floor z).\n"
+	        "  nvd: standing, N_VD = 3 sqrt(16 a_XP50^Wd^2 + 4 a_YP50^Wd^2 + a_ZP50^Wb^2) + 5 a_YP95^Wd.\n"
+	        "  cc: continuous comfort, the running 5 s rms every second (export table to plot it).\n"
+	        "  sperling: Wz = 4.42 a_w,rms^0.3 with B_z (B_y = 1.25 B_z lateral), and the classic\n"
+	        "       spectral form 0.896 (sum b^3 F(f)/f)^0.1 (b peak cm/s^2), which depends on the\n"
+	        "       frequency resolution.\n"
+	        "  iso2631: ISO 2631-1 weighted rms (z: Wk, x/y: Wd), VDV and crest factor.\n"
+	        "vertical wb-iso uses the ISO 2631-4 Wb instead of EN 12299's. Sources and details: dva(5).",
+	.args = comfort_args,
+	.flags = CMD_LONG | CMD_NOJOURNAL,
+	.exec = exec_comfort,
+};

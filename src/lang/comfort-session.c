@@ -1,0 +1,136 @@
+/* The loaded signal carried through the model to the output node and turned
+ * into comfort indices; see comfort-session.h. */
+#include "comfort-session.h"
+
+#include <ctype.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+int dva_comfort_excitation(const dva_session *s, dva_excitation *x, dva_err *e)
+{
+	if (dva_session_excitation(s, x, e))
+		return -1;
+	x->kind = DVA_TRANSMISSIBILITY;
+	return 0;
+}
+
+char dva_signal_place(const dva_signal *g, size_t k)
+{
+	const char *n = g->name[k];
+	if (!strncasecmp(n, "seat", 4))
+		return 'A';
+	if (!strncasecmp(n, "back", 4))
+		return 'D';
+	return 'P';
+}
+
+long dva_signal_channel(const dva_signal *g, char ax)
+{
+	for (size_t k = 0; k < g->naxes; k++)
+		if (g->axis[k] == ax && dva_signal_place(g, k) == 'P')
+			return (long)k;
+	return -1;
+}
+
+typedef struct tfdata {
+	const dva_model *m;
+	const dva_absorber *a;
+	size_t na;
+	const dva_excitation *x;
+} tfdata;
+
+static int model_tf(void *data, const double *f, size_t nf, double complex *H, dva_err *e)
+{
+	const tfdata *d = data;
+	return dva_response(d->m, d->a, d->na, d->x, DVA_SOLVER_FAST, f, nf, H, e);
+}
+
+static int vertical(const dva_session *s, long *ch, dva_err *e)
+{
+	const dva_signal *g = s->signal;
+	if (!g)
+		return dva_err_set(e, "no signal: load one (load signal FILE) or make one (signal synth ...)");
+	char ax = s->model ? s->model->dof : 'z';
+	*ch = dva_signal_channel(g, ax);
+	if (*ch < 0)
+		return dva_err_set(e, "the signal has no floor channel along the model's axis %c", ax);
+	return 0;
+}
+
+int dva_comfort_carry(const dva_session *s, const dva_absorber *a, size_t na, double **y,
+                      dva_xfer_info *info, dva_err *e)
+{
+	long ch;
+	if (vertical(s, &ch, e))
+		return -1;
+	const dva_signal *g = s->signal;
+	const double *x = g->data + (size_t)ch * g->n;
+	double *out = malloc(g->n * sizeof *out);
+	if (!out)
+		return dva_err_set(e, "out of memory for %zu samples", g->n);
+	if (g->at_output) {
+		memcpy(out, x, g->n * sizeof *out);
+		if (info)
+			memset(info, 0, sizeof *info);
+		*y = out;
+		return 0;
+	}
+	if (!s->model) {
+		free(out);
+		return dva_err_set(e, "a signal at the input needs a model to reach the output: load or make one");
+	}
+	dva_excitation xc;
+	if (dva_comfort_excitation(s, &xc, e)) {
+		free(out);
+		return -1;
+	}
+	tfdata d = {s->model, a, na, &xc};
+	dva_xfer t;
+	dva_xfer_init(&t, x, g->n, g->rate);
+	int rc = dva_xfer_apply(&t, model_tf, &d, out, info, e);
+	dva_xfer_free(&t);
+	if (rc) {
+		free(out);
+		return -1;
+	}
+	*y = out;
+	return 0;
+}
+
+int dva_comfort_predict(const dva_session *s, const dva_absorber *a, size_t na, double *index, dva_err *e)
+{
+	double *y;
+	if (dva_comfort_carry(s, a, na, &y, NULL, e))
+		return -1;
+	dva_comfort_chan c = {.zp = y, .n = s->signal->n, .fs = s->signal->rate, .wz = DVA_W_WB};
+	dva_index ix;
+	int rc = dva_comfort_nmv(&c, &ix, e);
+	free(y);
+	if (rc)
+		return -1;
+	*index = ix.value_z;
+	dva_index_free(&ix);
+	return 0;
+}
+
+int dva_comfort_estimator(const dva_session *s, dva_comfort_est *est, dva_err *e)
+{
+	memset(est, 0, sizeof *est);
+	long ch;
+	if (vertical(s, &ch, e))
+		return -1;
+	const dva_signal *g = s->signal;
+	if (g->at_output)
+		return dva_err_set(e, "the signal was measured at the output: the absorbers cannot be judged from it "
+		                      "(load it `at input` to carry it through the model)");
+	const double *x = g->data + (size_t)ch * g->n;
+	if (dva_comfort_check(x, g->n, g->rate, "signal", e))
+		return -1;
+	if (dva_psd_welch(x, g->n, g->rate, 16, &est->psd, e))
+		return -1;
+	est->w = DVA_W_WB;
+	est->factor = 6;
+	est->p95 = 1;
+	return 0;
+}

@@ -1,0 +1,49 @@
+/* Comfort of the current design from the loaded signal: the signal's
+ * channels by axis and place, the prediction through the model (bare and with
+ * absorbers), and the two entry points other commands use:
+ *   dva_comfort_predict    the time-domain index for a sweep's comfort column;
+ *   dva_comfort_estimator  the fast PSD estimate for `optimize ... objective comfort`.
+ * The header is a contract with the design commands: keep it stable. */
+#ifndef DVA_COMFORT_SESSION_H
+#define DVA_COMFORT_SESSION_H
+
+#include "../core/comfort.h"
+#include "../core/sigproc.h"
+#include "session.h"
+
+/* The session's excitation with the response kind forced to transmissibility
+ * (output acceleration over input acceleration), which carries a signal
+ * measured at the input nodes to the output node. */
+int dva_comfort_excitation(const dva_session *s, dva_excitation *x, dva_err *e);
+
+/* Index of the signal channel on the floor (not seat-/back-) with axis ax, or -1. */
+long dva_signal_channel(const dva_signal *g, char ax);
+/* Where a channel was measured, from its name: 'A' seat pan ("seat..."),
+ * 'D' backrest ("back..."), 'P' floor (anything else). */
+char dva_signal_place(const dva_signal *g, size_t k);
+
+/* The vertical floor acceleration at the output node for absorbers a (na; 0:
+ * the bare structure), from the loaded signal: an `at input` signal is carried
+ * through the model's transmissibility (FFT, linear convolution), an `at
+ * output` signal is returned as measured. *y (s->signal->n samples) is
+ * allocated. info may be NULL. */
+int dva_comfort_carry(const dva_session *s, const dva_absorber *a, size_t na, double **y,
+                      dva_xfer_info *info, dva_err *e);
+
+/* The vertical-only comfort index 6 a_ZP95^Wb (EN 12299 Wb, 5 s blocks, 95th
+ * percentile, mean over complete 5 min zones) at the output node for the
+ * absorbers a (na of them; pass s->abs, s->na for the current design, or a
+ * sweep's candidate set; only those with on set take part). Fails when no
+ * signal or no model is loaded. For a signal measured at the output the
+ * absorbers cannot change it and the index is that of the signal. */
+int dva_comfort_predict(const dva_session *s, const dva_absorber *a, size_t na, double *index, dva_err *e);
+
+/* The fast estimator for an optimiser: the Welch PSD of the loaded signal's
+ * vertical input channel (16 s Hann segments), EN Wb, factor 6, P95 from the
+ * block statistics. Then, for a transmissibility H on a grid f (from
+ * dva_comfort_excitation), dva_comfort_objective(est, f, H, nf, &index, e)
+ * predicts 6 a_ZP95^Wb. Free with dva_psd_free(&est->psd). Fails for a signal
+ * measured at the output (nothing to carry). */
+int dva_comfort_estimator(const dva_session *s, dva_comfort_est *est, dva_err *e);
+
+#endif
