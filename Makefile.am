@@ -30,6 +30,11 @@ noinst_HEADERS = tests/unit/tap.h
 dist_man_MANS = man/dva.1 man/dva.5
 pkgdata_DATA =
 
+# Benchmark programs (not tests): built by `make bench`, listed by each area.
+EXTRA_PROGRAMS =
+DVA_BENCHES =
+CLEANFILES = $(EXTRA_PROGRAMS)
+
 include src/core/engine.am
 include src/lang/lang.am
 include src/ui/ui.am
@@ -38,6 +43,6 @@ include src/core/design.am
 include src/core/comfort.am
 include tests/tests.am
 
-bench: src/dva
+bench: src/dva $(DVA_BENCHES)
 	$(SHELL) $(top_srcdir)/scripts/bench
 .PHONY: bench fuzz

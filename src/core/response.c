@@ -25,6 +25,32 @@
 #define NONE ((size_t)-1)
 #define PLAN_CACHE_BYTES ((size_t)256 << 20)
 
+/* Complex products and reciprocals written out: C's operators guard against
+ * infinities and NaNs through library calls (__muldc3, __divdc3), which
+ * dominate the small per-frequency solves; the values here are finite. */
+static inline double complex cmul(double complex a, double complex b)
+{
+	double ar = creal(a), ai = cimag(a), br = creal(b), bi = cimag(b);
+	return CMPLX(ar * br - ai * bi, ar * bi + ai * br);
+}
+
+/* 1 / a by Smith's scaling, which avoids overflow in |a|^2. */
+static inline double complex crecip(double complex a)
+{
+	double ar = creal(a), ai = cimag(a);
+	if (fabs(ar) >= fabs(ai)) {
+		double r = ai / ar, d = ar + ai * r;
+		return CMPLX(1 / d, -r / d);
+	}
+	double r = ar / ai, d = ai + ar * r;
+	return CMPLX(r / d, -1 / d);
+}
+
+static inline double cnorm1(double complex a)
+{
+	return fabs(creal(a)) + fabs(cimag(a));
+}
+
 /* ---------- shared pieces ---------- */
 
 int dva_excitation_check(const dva_model *m, const dva_excitation *x, dva_err *e)
@@ -92,7 +118,7 @@ static double complex mode_d(const dva_model *m, size_t j, double w, int *singul
 
 static double complex absorber_R(const dva_absorber *a, double w)
 {
-	return 1 / CMPLX(a->k, w * a->c) - 1 / (w * w * a->m);
+	return crecip(CMPLX(a->k, w * a->c)) - 1 / (w * w * a->m);
 }
 
 /* Turns the displacement response into the requested kind. */
@@ -128,9 +154,9 @@ static int small_solve(size_t n, double complex *A, double complex *b)
 {
 	for (size_t k = 0; k < n; k++) {
 		size_t p = k;
-		double best = cabs(A[k * n + k]);
+		double best = cnorm1(A[k * n + k]);
 		for (size_t i = k + 1; i < n; i++) {
-			double v = cabs(A[i * n + k]);
+			double v = cnorm1(A[i * n + k]);
 			if (v > best) {
 				best = v;
 				p = i;
@@ -148,21 +174,27 @@ static int small_solve(size_t n, double complex *A, double complex *b)
 			b[k] = b[p];
 			b[p] = t;
 		}
-		double complex inv = 1 / A[k * n + k];
+		double complex inv = crecip(A[k * n + k]);
+		A[k * n + k] = inv; /* kept for the back substitution */
+		const double complex *rk = A + k * n;
 		for (size_t i = k + 1; i < n; i++) {
-			double complex l = A[i * n + k] * inv;
+			double complex *ri = A + i * n;
+			double complex l = cmul(ri[k], inv);
 			if (l == 0)
 				continue;
-			for (size_t c = k + 1; c < n; c++)
-				A[i * n + c] -= l * A[k * n + c];
-			b[i] -= l * b[k];
+			double lr = creal(l), li = cimag(l);
+			for (size_t c = k + 1; c < n; c++) {
+				double xr = creal(rk[c]), xi = cimag(rk[c]);
+				ri[c] = CMPLX(creal(ri[c]) - (lr * xr - li * xi), cimag(ri[c]) - (lr * xi + li * xr));
+			}
+			b[i] -= cmul(l, b[k]);
 		}
 	}
 	for (size_t k = n; k-- > 0;) {
 		double complex s = b[k];
 		for (size_t c = k + 1; c < n; c++)
-			s -= A[k * n + c] * b[c];
-		b[k] = s / A[k * n + k];
+			s -= cmul(A[k * n + c], b[c]);
+		b[k] = cmul(s, A[k * n + k]);
 	}
 	return 0;
 }
@@ -563,11 +595,11 @@ static int compute_rows(dva_resp_plan *P, item *it, size_t ni, dva_err *e)
 		return 0;
 	size_t J = P->J, nf2 = 2 * P->nf;
 	double *Pm = dva_xcalloc(ni * J, sizeof *Pm, e);
-	double *out = dva_xcalloc(ni * nf2, sizeof *out, e);
+	double *out = malloc((ni * nf2 > 0 ? ni * nf2 : 1) * sizeof *out); /* dgemm writes every entry */
 	if (!Pm || !out) {
 		free(Pm);
 		free(out);
-		return -1;
+		return dva_err_set(e, "out of memory (%zu rows of %zu values)", ni, nf2);
 	}
 	if (P->nslab == P->slabcap) {
 		size_t c = P->slabcap ? 2 * P->slabcap : 16;
@@ -655,6 +687,19 @@ static void plan_flush(dva_resp_plan *P)
 	P->hcount = 0;
 }
 
+/* g_j(w) = 1 / (M_j (w_j^2 - w^2 + 2 i zeta_j w_j w)) for every mode, real and
+ * imaginary parts apart; a plain loop the compiler can vectorise. */
+static void modal_row(size_t J, double w, const double *restrict wj2, const double *restrict cj,
+                      const double *restrict im, double *restrict re, double *restrict ie)
+{
+	double w2 = w * w;
+	for (size_t j = 0; j < J; j++) {
+		double a = wj2[j] - w2, b = cj[j] * w, s = im[j] / (a * a + b * b);
+		re[j] = a * s;
+		ie[j] = -b * s;
+	}
+}
+
 void dva_resp_plan_free(dva_resp_plan *P)
 {
 	if (!P)
@@ -689,7 +734,9 @@ dva_resp_plan *dva_resp_plan_new(const dva_model *m, const dva_excitation *x, co
 	size_t J = m->nm;
 	P->f_hz = dva_xcalloc(nf, sizeof *P->f_hz, e);
 	P->w = dva_xcalloc(nf, sizeof *P->w, e);
-	P->G = dva_xcalloc(2 * nf * J, sizeof *P->G, e);
+	P->G = malloc((2 * nf * J > 0 ? 2 * nf * J : 1) * sizeof *P->G); /* every entry is written */
+	if (!P->G)
+		dva_err_set(e, "out of memory (%zu modes x %zu frequencies)", J, nf);
 	P->soff = dva_xcalloc(nf + 1, sizeof *P->soff, e);
 	P->node = dva_xcalloc(m->nn, sizeof *P->node, e);
 	if (!P->f_hz || !P->w || !P->G || !P->soff || !P->node || pair_grow(P, 1, e))
@@ -711,31 +758,29 @@ dva_resp_plan *dva_resp_plan_new(const dva_model *m, const dva_excitation *x, co
 	}
 	double tol2 = DVA_SINGULAR_TOL * DVA_SINGULAR_TOL;
 	for (size_t f = 0; f < nf; f++) {
-		double w = 2 * M_PI * f_hz[f], w2 = w * w;
+		double w = 2 * M_PI * f_hz[f];
 		P->f_hz[f] = f_hz[f];
 		P->w[f] = w;
 		P->soff[f] = ns;
+		modal_row(J, w, wj2, cj, im, P->G + f * J, P->G + (nf + f) * J);
+		/* the explicit modes: rare, so a second, cheap pass */
 		double *re = P->G + f * J, *ie = P->G + (nf + f) * J;
 		for (size_t j = 0; j < J; j++) {
-			double a = wj2[j] - w2, b = cj[j] * w, den = a * a + b * b;
-			if (den <= tol2 * wj2[j] * wj2[j]) {
-				if (ns == scap) {
-					size_t *s = realloc(P->smode, 2 * scap * sizeof *s);
-					if (!s) {
-						free(wj2);
-						dva_err_set(e, "out of memory");
-						goto fail;
-					}
-					P->smode = s;
-					scap *= 2;
-				}
-				P->smode[ns++] = j;
-				re[j] = ie[j] = 0;
+			double a = wj2[j] - w * w, b = cj[j] * w;
+			if (a * a + b * b > tol2 * wj2[j] * wj2[j])
 				continue;
+			if (ns == scap) {
+				size_t *sm = realloc(P->smode, 2 * scap * sizeof *sm);
+				if (!sm) {
+					free(wj2);
+					dva_err_set(e, "out of memory");
+					goto fail;
+				}
+				P->smode = sm;
+				scap *= 2;
 			}
-			double s = im[j] / den;
-			re[j] = a * s;
-			ie[j] = -b * s;
+			P->smode[ns++] = j;
+			re[j] = ie[j] = 0;
 		}
 	}
 	P->soff[nf] = ns;

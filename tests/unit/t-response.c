@@ -346,6 +346,50 @@ static void test_fast_vs_full(int resid)
 	   resid ? " with residual flexibility" : "", cases, worst);
 }
 
+/* One mode, two nodes (phi 1 and 0.5): every displacement is phi times the
+ * modal coordinate, with or without absorbers. Force at both nodes: the
+ * transmissibility to node 1 is phi_1 / mean(phi_in) = 4/3. Motion X at
+ * node 2: node 1 moves by phi_1 / phi_2 X = 2 X, so H = 2 (iw)^k. */
+static void test_one_mode_kinds(void)
+{
+	dva_err e;
+	dva_model *m = dva_model_new(2, 1, &e);
+	m->nodes[0].label = 1;
+	m->nodes[1].label = 2;
+	m->freq[0] = 8;
+	m->mass[0] = 3;
+	m->zeta[0] = 0.02;
+	m->phi[0] = 1;
+	m->phi[1] = 0.5;
+	dva_model_finish(m, &e);
+	dva_absorber a[2] = {absorber(1, 0.2, 7.5, 0.1), absorber(0, 0.1, 9, 0)};
+	double f[5] = {0, 2, 7.9, 8, 30};
+	double worst = 0;
+	int rc = 0;
+	for (int s = 0; s < 2; s++)
+		for (size_t na = 0; na <= 2; na++) {
+			dva_excitation x = {.nin = 2, .in = {0, 1}, .out = 0, .kind = DVA_TRANSMISSIBILITY};
+			double complex H[5];
+			rc |= dva_response(m, a, na, &x, (dva_solver)s, f, 5, H, &e);
+			for (int i = 0; i < 5 && !rc; i++)
+				worst = fmax(worst, relerr(H[i], 4.0 / 3));
+			for (int kind = DVA_RECEPTANCE; kind <= DVA_TRANSMISSIBILITY; kind++) {
+				dva_excitation y = {.nin = 1, .in = {1}, .out = 0, .motion = 1, .kind = (dva_resp_kind)kind};
+				rc |= dva_response(m, a, na, &y, (dva_solver)s, f, 5, H, &e);
+				for (int i = 0; i < 5 && !rc; i++) {
+					double w = 2 * M_PI * f[i];
+					double complex want = kind == DVA_MOBILITY ? CMPLX(0, 2 * w) : kind == DVA_ACCELERANCE ? -2 * w * w : 2;
+					worst = fmax(worst, want == 0 ? cabs(H[i]) : relerr(H[i], want));
+				}
+			}
+		}
+	ok(!rc && worst < 1e-12,
+	   "one mode: force at 2 inputs gives T = phi_o / mean phi_in; motion gives phi_o / phi_in (iw)^k, with 0-2 "
+	   "absorbers, both solvers (%.1e) %s",
+	   worst, rc ? e.msg : "");
+	dva_model_free(m);
+}
+
 /* Undamped mode excited at its frequency without an absorber: an error, not NaN. */
 static void test_infinite(void)
 {
@@ -545,6 +589,7 @@ int main(void)
 	test_den_hartog();
 	test_residual();
 	test_infinite();
+	test_one_mode_kinds();
 	test_fast_vs_full(0);
 	test_fast_vs_full(1);
 	test_scaling();
