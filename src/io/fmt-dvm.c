@@ -289,7 +289,7 @@ dva_model *dva_dvm_load(const char *path, const char *path2, const dva_load_opts
 	moderow *mr = NULL;
 	size_t nmr = 0, capmr = 0;
 	if (path2) {
-		dva_err_set(e, "%s: a dva model file holds the whole model; no second file", path2);
+		dva_err_set(e, "%s: a dva model file holds the whole model; it takes no second file (%s)", path, path2);
 		goto out;
 	}
 	if (!w || !col) {

@@ -503,27 +503,40 @@ dva_model *dva_mb_finish(dva_mb *b, char dof, dva_err *e)
 	}
 	m->dof = dof;
 	m->mass_assumed = assumed;
-	/* the residual, over the kept nodes */
+	/* the residual, over the kept nodes (a node subset keeps its sub-matrix) */
 	if (b->nr) {
+		size_t *at = malloc(b->nr * sizeof *at), nr = 0;
 		m->resid_node = calloc(b->nr, sizeof *m->resid_node);
 		m->resid = calloc(b->nr * b->nr, sizeof *m->resid);
-		if (!m->resid_node || !m->resid) {
+		if (!at || !m->resid_node || !m->resid) {
+			free(at);
 			dva_err_set(e, "out of memory");
 			goto fail;
 		}
-		m->nr = b->nr;
 		for (size_t a = 0; a < b->nr; a++) {
 			size_t k;
 			for (k = 0; k < nn; k++)
 				if (m->nodes[k].label == b->rlab[a])
 					break;
 			if (k == nn) {
-				dva_err_set(e, "%s: residual node %ld is not among the loaded nodes", b->path, b->rlab[a]);
-				goto fail;
+				if (dva_mb_find(b, b->rlab[a]) < 0) {
+					free(at);
+					dva_err_set(e, "%s: residual node %ld is not among the nodes", b->path, b->rlab[a]);
+					goto fail;
+				}
+				continue; /* left out by the node subset */
 			}
-			m->resid_node[a] = k;
+			at[nr] = a;
+			m->resid_node[nr++] = k;
 		}
-		memcpy(m->resid, b->resid, b->nr * b->nr * sizeof *m->resid);
+		for (size_t p = 0; p < nr; p++)
+			for (size_t q = 0; q < nr; q++)
+				m->resid[p * nr + q] = b->resid[at[p] * b->nr + at[q]];
+		m->nr = nr;
+		free(at);
+		if (nr < b->nr)
+			dva_io_warn(o, "%s: residual flexibility kept at %zu of its %zu nodes (node subset)", b->path, nr,
+			            b->nr);
 	}
 	free(idx);
 	idx = NULL;

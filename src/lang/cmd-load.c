@@ -129,8 +129,9 @@ static int exec_load_model(dva_ctx *c)
 
 static const dva_argspec load_model_args[] = {
 	{.key = "file", .type = ARG_FILE, .flags = ARG_POSITIONAL | ARG_REQUIRED, .meta = "FILE"},
-	{.key = "file2", .type = ARG_FILE, .flags = ARG_POSITIONAL, .meta = "FILE2"},
+	/* after a keyword in the schema, so that a keyword is never taken for FILE2 */
 	{.key = "format", .type = ARG_WORD, .meta = "dva|csv|frd|pch|uff|dvam"},
+	{.key = "file2", .type = ARG_FILE, .flags = ARG_POSITIONAL, .meta = "FILE2"},
 	{.key = "dof", .type = ARG_CHOICE, .choices = "z|x|y"},
 	{.key = "units", .type = ARG_CHOICE, .choices = "SI|mm|mm-t-s"},
 	{.key = "modes", .type = ARG_LABELS, .meta = "RANGE"},
@@ -153,7 +154,7 @@ const dva_cmd_entry cmd_load_model_entry = {
 	        "  nodes LIST    keep these nodes (labels)\n"
 	        "Missing or zero modal masses load with a warning: shapes are taken as\n"
 	        "mass-normalised (M = 1); 'model' shows it. If the load fails nothing changes.\n"
-	        "The formats are described in dva(5), MODEL FILES.\n"
+	        "The formats are described in dva(5), FILE FORMATS.\n"
 	        "Example: load model bridge.frd bridge.dat units mm-t-s modes 1..12",
 	.args = load_model_args,
 	.flags = CMD_DESIGN | CMD_LONG,
