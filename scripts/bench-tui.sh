@@ -13,7 +13,19 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/dva-bench.XXXXXX")
 TM="tmux -u -L dvabench-$$ -f /dev/null"
 trap '$TM kill-server >/dev/null 2>&1; rm -rf "$tmp"' EXIT INT TERM
 cat > "$tmp/setup.dva" <<'EOS'
-BENCH_SETUP
+model plate lx 2.4 ly 1.6 thickness 10mm nx 25 ny 17 modes 240
+freq 5 400 points 2000
+band 10 100
+input node 180
+output node 213
+dva add t1 node 213 mu 0.01 tune denhartog mode 1
+dva add t2 node 207 mu 0.01 tune denhartog mode 2
+dva add t3 node 113 mu 0.01 tune denhartog mode 3
+dva add t4 node 205 mu 0.01 tune denhartog mode 4
+dva add t5 node 107 mu 0.01 tune denhartog mode 5
+dva add t6 node 105 mu 0.01 tune denhartog mode 6
+dva add t7 node 204 mu 0.01 tune denhartog mode 7
+dva add t8 node 212 mu 0.01 tune denhartog mode 8
 EOS
 $TM new-session -d -s b -x 160 -y 50 \
 	"env XDG_STATE_HOME='$tmp/state' HOME='$tmp' TERM=screen-256color LC_ALL=C.UTF-8 DISPLAY= DVA_TUI_TIMING='$tmp/t' '$DVA'"
@@ -39,10 +51,11 @@ while [ $i -lt "$NKEYS" ]; do
 	i=$((i + 1))
 done
 $TM send-keys -t b -l "quit"; $TM send-keys -t b Enter
-sort -n "$tmp/t" | awk -v m="$modes" '
+tail -n "$NKEYS" "$tmp/t" | sort -n | awk -v m="$modes" '
 	{ v[NR] = $1 }
 	END {
 		if (NR == 0) { print "bench-tui: no timings"; exit 1 }
+		p = int(NR * 0.9); if (p < 1) p = 1
 		printf "tui nudge -> redraw (%s, 8 absorbers, 2000 frequencies, 160x50): n=%d median %.2f ms  p90 %.2f ms  max %.2f ms\n",
-			m, NR, v[int((NR + 1) / 2)], v[int(NR * 0.9) > 0 ? int(NR * 0.9) : 1], v[NR]
+			m, NR, v[int((NR + 1) / 2)], v[p], v[NR]
 	}'

@@ -53,27 +53,25 @@ static double *magnitudes(const double complex *H, size_t n)
 	return m;
 }
 
-int dva_plot_data_get(const dva_session *s, dva_plot_data *d, dva_err *e)
+int dva_plot_data_from(const dva_session *s, const double *f, size_t nf, const double complex *bare,
+                       const double complex *with, dva_plot_data *d, dva_err *e)
 {
 	memset(d, 0, sizeof *d);
-	if (!s->model)
-		return dva_err_set(e, "no model: nothing to plot (model sdof ... or load model FILE)");
-	double complex *bare = NULL, *with = NULL;
 	size_t non = 0;
 	for (size_t i = 0; i < s->na; i++)
 		non += s->abs[i].on != 0;
-	if (dva_session_curves(s, &d->f, &d->nf, &bare, non ? &with : NULL, e) < 0)
-		return -1;
-	d->mag[0] = magnitudes(bare, d->nf);
+	d->nf = nf;
+	d->f = malloc((nf ? nf : 1) * sizeof *d->f);
+	if (d->f)
+		memcpy(d->f, f, nf * sizeof *f);
+	d->mag[0] = magnitudes(bare, nf);
 	snprintf(d->label[0], sizeof d->label[0], "bare");
 	d->ns = 1;
 	if (with) {
-		d->mag[1] = magnitudes(with, d->nf);
+		d->mag[1] = magnitudes(with, nf);
 		snprintf(d->label[1], sizeof d->label[1], "with %zu absorber%s", non, non == 1 ? "" : "s");
 		d->ns = 2;
 	}
-	free(bare);
-	free(with);
 	for (size_t k = 0; k < d->ns; k++)
 		d->s[k] = (dva_series){ d->label[k], d->f, d->mag[k], d->nf };
 	for (size_t c = 0; c < s->ncurves && d->ns < DVA_CANVAS_MAXSERIES; c++) {
@@ -82,11 +80,13 @@ int dva_plot_data_get(const dva_session *s, dva_plot_data *d, dva_err *e)
 		snprintf(d->label[k], sizeof d->label[k], "%s", s->curves[c].label);
 		d->s[k] = (dva_series){ d->label[k], s->curves[c].f, d->mag[k], s->curves[c].n };
 	}
+	int bad = !d->f;
 	for (size_t k = 0; k < d->ns; k++)
-		if (!d->mag[k]) {
-			dva_plot_data_free(d);
-			return dva_err_set(e, "out of memory");
-		}
+		bad |= !d->mag[k];
+	if (bad) {
+		dva_plot_data_free(d);
+		return dva_err_set(e, "out of memory");
+	}
 	snprintf(d->ylabel, sizeof d->ylabel, "%s", dva_ui_kind_label(s->kind));
 	if (s->band_hi > s->band_lo) {
 		d->band_lo = s->band_lo;
@@ -94,6 +94,25 @@ int dva_plot_data_get(const dva_session *s, dva_plot_data *d, dva_err *e)
 	}
 	d->logx = s->grid.log;
 	return 0;
+}
+
+int dva_plot_data_get(const dva_session *s, dva_plot_data *d, dva_err *e)
+{
+	memset(d, 0, sizeof *d);
+	if (!s->model)
+		return dva_err_set(e, "no model: nothing to plot (model sdof ... or load model FILE)");
+	double complex *bare = NULL, *with = NULL;
+	double *f = NULL;
+	size_t nf = 0, non = 0;
+	for (size_t i = 0; i < s->na; i++)
+		non += s->abs[i].on != 0;
+	if (dva_session_curves(s, &f, &nf, &bare, non ? &with : NULL, e) < 0)
+		return -1;
+	int rc = dva_plot_data_from(s, f, nf, bare, with, d, e);
+	free(f);
+	free(bare);
+	free(with);
+	return rc;
 }
 
 static int ends_with(const char *s, const char *ext)

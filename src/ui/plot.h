@@ -34,6 +34,10 @@ typedef struct dva_plot_data {
 	int logx;
 } dva_plot_data;
 int dva_plot_data_get(const dva_session *s, dva_plot_data *d, dva_err *e);
+/* The same from responses computed elsewhere (the workbench's plan): with
+ * may be NULL when no absorber is on. The arrays are copied. */
+int dva_plot_data_from(const dva_session *s, const double *f, size_t nf, const double complex *bare,
+                       const double complex *with, dva_plot_data *d, dva_err *e);
 void dva_plot_data_free(dva_plot_data *d);
 
 /* Text mode: braille when the locale's codeset is UTF-8. */

@@ -65,6 +65,17 @@ typedef struct tui {
 
 	size_t sel;            /* selected absorber */
 
+	/* the live curve: a response plan over the grid, rebuilt when the model,
+	 * the excitation or the grid change; the bare response kept with it */
+	dva_resp_plan *plan;
+	const dva_model *plan_model;
+	unsigned long plan_msig;
+	dva_excitation plan_x;
+	dva_grid plan_grid;
+	double *plan_f;
+	size_t plan_nf;
+	double complex *plan_bare, *plan_with;
+
 	/* bytes waiting for readline */
 	unsigned char q[256];
 	size_t qh, qt;
@@ -196,6 +207,71 @@ static double band_peak(const dva_series *s, double lo, double hi)
 	return p;
 }
 
+static unsigned long mix(unsigned long h, const void *p, size_t n);
+
+/* A model freed and another made at the same address must not reuse the
+ * plan: the pointer and what describes the modes. */
+static unsigned long model_sig(const dva_model *m)
+{
+	unsigned long h = 14695981039346656037UL;
+	h = mix(h, &m, sizeof m);
+	h = mix(h, &m->nn, sizeof m->nn);
+	h = mix(h, &m->nm, sizeof m->nm);
+	h = mix(h, m->freq, m->nm * sizeof *m->freq);
+	h = mix(h, m->mass, m->nm * sizeof *m->mass);
+	h = mix(h, m->zeta, m->nm * sizeof *m->zeta);
+	h = mix(h, m->source, strlen(m->source));
+	return h;
+}
+
+static void plan_drop(tui *t)
+{
+	dva_resp_plan_free(t->plan);
+	t->plan = NULL;
+	t->plan_model = NULL;
+	free(t->plan_f);
+	free(t->plan_bare);
+	free(t->plan_with);
+	t->plan_f = NULL;
+	t->plan_bare = t->plan_with = NULL;
+}
+
+/* The curve through the plan (fast solver); -1 with e when it cannot be
+ * used, and the caller falls back to the session's own curves. */
+static int curve_by_plan(tui *t, dva_err *e)
+{
+	const dva_session *s = t->s;
+	dva_excitation x;
+	memset(&x, 0, sizeof x);
+	if (dva_session_excitation(s, &x, e) < 0)
+		return -1;
+	unsigned long msig = model_sig(s->model);
+	if (!t->plan || t->plan_model != s->model || t->plan_msig != msig || memcmp(&x, &t->plan_x, sizeof x) ||
+	    memcmp(&s->grid, &t->plan_grid, sizeof s->grid)) {
+		plan_drop(t);
+		if (dva_session_freqs(s, &t->plan_f, &t->plan_nf, e) < 0)
+			return -1;
+		t->plan = dva_resp_plan_new(s->model, &x, t->plan_f, t->plan_nf, e);
+		t->plan_bare = malloc((t->plan_nf ? t->plan_nf : 1) * sizeof *t->plan_bare);
+		t->plan_with = malloc((t->plan_nf ? t->plan_nf : 1) * sizeof *t->plan_with);
+		if (!t->plan || !t->plan_bare || !t->plan_with ||
+		    dva_resp_plan_eval(t->plan, NULL, 0, t->plan_bare, e) < 0) {
+			plan_drop(t);
+			return -1;
+		}
+		t->plan_model = s->model;
+		t->plan_msig = msig;
+		t->plan_x = x;
+		t->plan_grid = s->grid;
+	}
+	size_t non = 0;
+	for (size_t i = 0; i < s->na; i++)
+		non += s->abs[i].on != 0;
+	if (non && dva_resp_plan_eval(t->plan, s->abs, s->na, t->plan_with, e) < 0)
+		return -1;
+	return dva_plot_data_from(s, t->plan_f, t->plan_nf, t->plan_bare, non ? t->plan_with : NULL, &t->pd, e);
+}
+
 static void compute_curve(tui *t)
 {
 	dva_plot_data_free(&t->pd);
@@ -203,11 +279,13 @@ static void compute_curve(tui *t)
 	t->red_pct = NAN;
 	t->pd_err[0] = 0;
 	if (!t->s->model) {
+		plan_drop(t);
 		snprintf(t->pd_err, sizeof t->pd_err, "no model yet: try  model sdof freq 10 mass 100  or  load model FILE");
 		return;
 	}
 	dva_err e;
-	if (dva_plot_data_get(t->s, &t->pd, &e) < 0) {
+	int ok = t->s->solver == DVA_SOLVER_FAST && curve_by_plan(t, &e) == 0;
+	if (!ok && dva_plot_data_get(t->s, &t->pd, &e) < 0) {
 		snprintf(t->pd_err, sizeof t->pd_err, "%s", e.msg);
 		return;
 	}
@@ -1278,6 +1356,7 @@ int dva_tui_run(dva_session *s, const dva_run_opts *o)
 	s->fe = t->old_fe;
 	s->interrupt = t->old_int;
 	dva_plot_data_free(&t->pd);
+	plan_drop(t);
 	dva_canvas_free(t->canvas);
 	for (size_t i = 0; i < t->nline; i++)
 		free(t->line[i]);
