@@ -20,7 +20,7 @@ src_dva_LDADD = src/libdvaapp.a src/libdvacore.a $(DVA_UI_LIBS) $(DVA_LIBS)
 # Tests: every test speaks TAP (C programs under tests/unit, shell scripts under tests/).
 check_PROGRAMS =
 TESTS =
-EXTRA_DIST = README.md .clang-format scripts share tests/scripts tests/data
+EXTRA_DIST = README.md .clang-format .ci/run scripts share tests/scripts
 TEST_LIBS = src/libdvaapp.a src/libdvacore.a $(DVA_UI_LIBS) $(DVA_LIBS)
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 TESTS_ENVIRONMENT = export DVA='$(abs_top_builddir)/src/dva' DVA_SRCDIR='$(abs_top_srcdir)' \
@@ -42,6 +42,14 @@ include src/io/io.am
 include src/core/design.am
 include src/core/comfort.am
 include tests/tests.am
+
+# share/ (example models, scripts, signals, documents) goes to pkgdatadir as it is.
+install-data-local:
+	$(MKDIR_P) $(DESTDIR)$(pkgdatadir)
+	cp -R $(srcdir)/share/. $(DESTDIR)$(pkgdatadir)/
+	chmod -R u+w $(DESTDIR)$(pkgdatadir)
+uninstall-local:
+	rm -rf $(DESTDIR)$(pkgdatadir)
 
 bench: src/dva $(DVA_BENCHES)
 	$(SHELL) $(top_srcdir)/scripts/bench
