@@ -264,7 +264,10 @@ static double complex pair(const dva_dplan *p, size_t sc, size_t i, size_t a, si
 	return v;
 }
 
-/* Small dense complex solve, column-major, through LAPACK. */
+/* Small dense complex solve, column-major. Up to 8 unknowns Gaussian
+ * elimination with partial pivoting inline: the optimiser does this at every
+ * frequency of every evaluation, and the LAPACK call's overhead dominated at
+ * these sizes. Larger systems go to LAPACK. */
 static int solve(size_t n, size_t nrhs, double complex *G, double complex *X)
 {
 	if (n == 1) {
@@ -272,6 +275,45 @@ static int solve(size_t n, size_t nrhs, double complex *G, double complex *X)
 			return -1;
 		for (size_t r = 0; r < nrhs; r++)
 			X[r] /= G[0];
+		return 0;
+	}
+	if (n <= 8) {
+		for (size_t k = 0; k < n; k++) {
+			size_t piv = k;
+			double best = cabs(G[k * n + k]);
+			for (size_t r = k + 1; r < n; r++)
+				if (cabs(G[k * n + r]) > best)
+					best = cabs(G[k * n + r]), piv = r;
+			if (!(best > 0))
+				return -1;
+			if (piv != k) {
+				for (size_t q = 0; q < n; q++) {
+					double complex t = G[q * n + k];
+					G[q * n + k] = G[q * n + piv], G[q * n + piv] = t;
+				}
+				for (size_t q = 0; q < nrhs; q++) {
+					double complex t = X[q * n + k];
+					X[q * n + k] = X[q * n + piv], X[q * n + piv] = t;
+				}
+			}
+			double complex inv = 1.0 / G[k * n + k];
+			for (size_t r = k + 1; r < n; r++) {
+				double complex l = G[k * n + r] * inv;
+				if (l == 0)
+					continue;
+				for (size_t q = k + 1; q < n; q++)
+					G[q * n + r] -= l * G[q * n + k];
+				for (size_t q = 0; q < nrhs; q++)
+					X[q * n + r] -= l * X[q * n + k];
+			}
+		}
+		for (size_t q = 0; q < nrhs; q++)
+			for (size_t k = n; k-- > 0;) {
+				double complex v = X[q * n + k];
+				for (size_t c = k + 1; c < n; c++)
+					v -= G[c * n + k] * X[q * n + c];
+				X[q * n + k] = v / G[k * n + k];
+			}
 		return 0;
 	}
 	lapack_int ipiv[DVA_DPLAN_MAXABS + DVA_MAX_INPUTS + 1];

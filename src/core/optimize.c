@@ -166,10 +166,12 @@ static void multistart(job *j, double *x, double *lo, double *hi)
 	dva_opt_abs st[DVA_DPLAN_MAXABS];
 	double pw = s->obj == DVA_OBJ_PEAK ? 16 : 0;
 	encode(j, j->best, x, lo, hi);
-	run(j, NLOPT_LN_BOBYQA, pw, x, lo, hi, 100 * j->nv, 1e-5);
+	run(j, NLOPT_LN_BOBYQA, pw, x, lo, hi, 60 * j->nv, 1e-5);
 	for (size_t w = 0; w < sizeof widths / sizeof *widths && s->vary_freq; w++) {
 		memcpy(st, s->init, s->n * sizeof *st);
+		memcpy(j->cur, j->best, s->n * sizeof *j->cur);
 		for (size_t k = 0; k < s->n; k++) {
+			st[k].cand = j->best[k].cand;
 			/* the group of absorbers that start at this one's frequency */
 			size_t g = 0, rank = 0;
 			for (size_t q = 0; q < s->n; q++)
@@ -184,11 +186,12 @@ static void multistart(job *j, double *x, double *lo, double *hi)
 				st[k].zeta = fmin(s->zmax, fmax(s->zmin, widths[w] / 2));
 		}
 		encode(j, st, x, lo, hi);
-		run(j, NLOPT_LN_BOBYQA, pw, x, lo, hi, 100 * j->nv, 1e-5);
+		run(j, NLOPT_LN_BOBYQA, pw, x, lo, hi, 60 * j->nv, 1e-5);
 	}
 	/* splitmix64 from the seed: the starts repeat exactly and do not share state between threads */
 	unsigned long long st64 = (unsigned long long)s->seed * 0x9E3779B97F4A7C15ull + 1;
 	for (size_t r = 0; r < nrand; r++) {
+		memcpy(j->cur, j->best, s->n * sizeof *j->cur);
 		for (size_t v = 0; v < j->nv; v++) {
 			unsigned long long z = (st64 += 0x9E3779B97F4A7C15ull);
 			z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -196,23 +199,51 @@ static void multistart(job *j, double *x, double *lo, double *hi)
 			z ^= z >> 31;
 			x[v] = lo[v] + (hi[v] - lo[v]) * (double)(z >> 11) / 9007199254740992.0;
 		}
-		run(j, NLOPT_LN_BOBYQA, pw, x, lo, hi, 100 * j->nv, 1e-5);
+		run(j, NLOPT_LN_BOBYQA, pw, x, lo, hi, 60 * j->nv, 1e-5);
 	}
 }
 
-/* Local refinement from the best design so far. */
-static void refine(job *j, double *x, double *lo, double *hi)
+/* Local refinement from the best design so far; light: the shorter version
+ * used after each pass over the nodes. */
+static void refine(job *j, double *x, double *lo, double *hi, int light)
 {
+	size_t b = (light ? 60 : 150) * j->nv;
 	encode(j, j->best, x, lo, hi);
 	memcpy(j->cur, j->best, j->s->n * sizeof *j->cur);
 	if (j->s->obj == DVA_OBJ_PEAK) {
-		run(j, NLOPT_LN_BOBYQA, 32, x, lo, hi, 300 * j->nv, 1e-7);
-		run(j, NLOPT_LN_BOBYQA, 128, x, lo, hi, 300 * j->nv, 1e-8);
+		if (!light)
+			run(j, NLOPT_LN_BOBYQA, 32, x, lo, hi, b, 1e-7);
+		run(j, NLOPT_LN_BOBYQA, 128, x, lo, hi, b, 1e-8);
 		encode(j, j->best, x, lo, hi);
-		run(j, NLOPT_LN_SBPLX, 0, x, lo, hi, 300 * j->nv, 1e-9);
+		run(j, NLOPT_LN_SBPLX, 0, x, lo, hi, b, 1e-9);
 	} else {
-		run(j, NLOPT_LN_BOBYQA, 0, x, lo, hi, 400 * j->nv, 1e-8);
+		run(j, NLOPT_LN_BOBYQA, 0, x, lo, hi, 2 * b, 1e-8);
 	}
+}
+
+/* Tries every candidate node for each absorber in turn, the others kept;
+ * returns whether the best design improved. */
+static int node_pass(job *j)
+{
+	const dva_opt_spec *s = j->s;
+	size_t nc = dva_dplan_ncand(s->plan);
+	double start = j->best_val;
+	for (size_t k = 0; k < s->n && !j->stopped; k++) {
+		size_t keep = j->best[k].cand;
+		for (size_t c = 0; c < nc; c++) {
+			if (c == keep || (s->allowed && !s->allowed[k * nc + c]))
+				continue;
+			if (s->cancel && s->cancel(s->cancel_data)) {
+				j->stopped = 1;
+				break;
+			}
+			memcpy(j->cur, j->best, s->n * sizeof *j->cur);
+			j->cur[k].cand = c;
+			eval_design(j, 0, NULL, NULL);
+		}
+	}
+	memcpy(j->cur, j->best, s->n * sizeof *j->cur);
+	return j->best_val < start;
 }
 
 int dva_opt_evaluate(const dva_dplan *p, const dva_opt_abs *a, size_t n, dva_objective obj,
@@ -249,7 +280,7 @@ int dva_optimize(const dva_opt_spec *s, dva_opt_abs *out, dva_opt_result *r, dva
 	j.nv = (size_t)(s->vary_freq + s->vary_zeta + s->vary_mass) * s->n;
 	for (size_t k = 0; k < s->n; k++)
 		j.mtotal += s->init[k].m;
-	size_t budget = s->budget ? s->budget : 150 * (j.nv ? j.nv : 1);
+	size_t budget = s->budget ? s->budget : 100 * (j.nv ? j.nv : 1);
 	j.expect = budget + 1500 * j.nv + (s->vary_node ? 400 : 0);
 	j.H = dva_xcalloc(j.nf, sizeof *j.H, e);
 	double *x = dva_xcalloc(3 * (j.nv + 1), sizeof *x, e);
@@ -263,41 +294,21 @@ int dva_optimize(const dva_opt_spec *s, dva_opt_abs *out, dva_opt_result *r, dva
 	if (r)
 		r->start = j.best_val;
 
-	/* global stage */
-	encode(&j, s->init, x, lo, hi);
+	/* global stage on the continuous variables, nodes as given */
+	memcpy(j.cur, j.best, s->n * sizeof *j.cur);
+	encode(&j, j.best, x, lo, hi);
 	nlopt_srand(s->seed);
 	run(&j, NLOPT_GN_CRS2_LM, s->obj == DVA_OBJ_PEAK ? 16 : 0, x, lo, hi, budget, 1e-6);
 	multistart(&j, x, lo, hi);
-	refine(&j, x, lo, hi);
+	refine(&j, x, lo, hi, 0);
 
 	/* discrete passes over the candidate nodes, each followed by a local refinement */
-	size_t nc = dva_dplan_ncand(s->plan);
-	if (s->vary_node) {
-		for (int round = 0; round < 6 && !j.stopped; round++) {
-			int moved = 0;
-			for (size_t k = 0; k < s->n && !j.stopped; k++) {
-				memcpy(j.cur, j.best, s->n * sizeof *j.cur);
-				size_t keep = j.best[k].cand;
-				double before = j.best_val;
-				for (size_t c = 0; c < nc && !j.stopped; c++) {
-					if (c == keep || (s->allowed && !s->allowed[k * nc + c]))
-						continue;
-					if (s->cancel && s->cancel(s->cancel_data)) {
-						j.stopped = 1;
-						break;
-					}
-					memcpy(j.cur, j.best, s->n * sizeof *j.cur);
-					j.cur[k].cand = c;
-					eval_design(&j, 0, NULL, NULL);
-				}
-				if (j.best_val < before)
-					moved = 1;
-			}
-			if (!moved)
+	if (s->vary_node)
+		for (int round = 0; round < 4 && !j.stopped; round++) {
+			if (!node_pass(&j))
 				break;
-			refine(&j, x, lo, hi);
+			refine(&j, x, lo, hi, 1);
 		}
-	}
 
 	memcpy(out, j.best, s->n * sizeof *out);
 	memcpy(j.cur, j.best, s->n * sizeof *j.cur);

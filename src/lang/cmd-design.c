@@ -772,7 +772,7 @@ static int run_sweep(dva_ctx *c, int what)
 		goto out;
 	}
 	/* the table and the curves */
-	static const char *const names[] = {"mu", "n", "t", "node"};
+	static const char *const names[] = {"mu", "n", "t", "rank"};
 	const char *head[] = {names[what], "node", "f_hz", "peak", "mean", "reduction_pct", "comfort"};
 	char title[200];
 	snprintf(title, sizeof title, "sweep %s over %.6g .. %.6g Hz (bare peak %.6g), retune %s",
@@ -799,13 +799,16 @@ static int run_sweep(dva_ctx *c, int what)
 			continue;
 		ndone++;
 		char lab[64];
-		snprintf(lab, sizeof lab, "%s %.6g", names[what], vals[order[i]]);
+		snprintf(lab, sizeof lab, "%s %.6g", what == 3 ? "node" : names[what], vals[order[i]]);
 		if (what != 3 || i < show)
 			dva_session_add_curve(s, lab, dva_dplan_freqs(full), r->curve, dva_dplan_nf(full), c->e);
 		if (i >= show)
 			continue;
 		size_t row = dva_table_row(t);
-		dva_table_num(t, row, 0, vals[order[i]]);
+		if (what == 3)
+			dva_table_set(t, row, 0, "%zu", i + 1);
+		else
+			dva_table_num(t, row, 0, vals[order[i]]);
 		dva_table_set(t, row, 1, "%ld", m->nodes[cand[r->d.a[0].cand]].label);
 		dva_table_num(t, row, 2, r->d.a[0].f);
 		dva_table_num(t, row, 3, r->peak);

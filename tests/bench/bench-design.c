@@ -56,16 +56,20 @@ int main(void)
 	double mass = 0.01 * m->mass[0];
 	for (int k = 0; k < 4; k++)
 		init[k] = (dva_opt_abs){(size_t)k * 7, 32 + 2.0 * k, 0.05, mass};
-	dva_opt_spec o = {.plan = p, .n = 4, .init = init, .vary_freq = 1, .vary_zeta = 1, .vary_node = 1, .fmin = 28,
-	                  .fmax = 42, .zmin = 0.005, .zmax = 0.3, .obj = DVA_OBJ_PEAK, .seed = 1};
-	dva_opt_result r;
-	if (dva_optimize(&o, out, &r, &e)) {
-		fprintf(stderr, "%s\n", e.msg);
-		return 1;
+	for (unsigned long seed = 1; seed <= 3; seed++) {
+		dva_opt_spec o = {.plan = p, .n = 4, .init = init, .vary_freq = 1, .vary_zeta = 1, .vary_node = 1,
+		                  .fmin = 28, .fmax = 42, .zmin = 0.005, .zmax = 0.3, .obj = DVA_OBJ_PEAK, .seed = seed};
+		dva_opt_result r;
+		double ta = now();
+		if (dva_optimize(&o, out, &r, &e)) {
+			fprintf(stderr, "%s\n", e.msg);
+			return 1;
+		}
+		double tb = now();
+		printf("optimize 4 absorbers (freq, zeta, node of 50), 201 freqs, seed %lu: plan %.3f s, optimise %.3f s, "
+		       "%zu evaluations, peak %.4g -> %.4g\n",
+		       seed, t1 - t0, tb - ta, r.nevals, r.start, r.value);
 	}
-	double t2 = now();
-	printf("optimize 4 absorbers (freq, zeta, node of 50), 201 freqs: plan %.3f s, optimise %.3f s, %zu evaluations, peak %.4g -> %.4g\n",
-	       t1 - t0, t2 - t1, r.nevals, r.start, r.value);
 	dva_dplan_free(p);
 
 	size_t *all = malloc(m->nn * sizeof *all);
@@ -86,7 +90,7 @@ int main(void)
 			fprintf(stderr, "%s\n", e.msg);
 			return 1;
 		}
-		t2 = now();
+		double t2 = now();
 		printf("map over %zu nodes, 101 freqs, Den Hartog per node, %u thread(s): plan %.3f s, sweep %.3f s\n", m->nn,
 		       nt, t1 - t0, t2 - t1);
 		dva_sweep_rows_free(rows, m->nn);
