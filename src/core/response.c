@@ -567,7 +567,7 @@ struct dva_resp_plan {
 	dva_excitation x;
 	size_t nf, J;
 	double *f_hz, *w;
-	double *G;      /* 2nf x J row-major: row f is Re g_j(w_f), row nf + f is Im g_j(w_f) */
+	double *wj2, *cj, *im; /* per mode: w_j^2, 2 zeta_j w_j, 1/M_j */
 	size_t *soff;   /* nf + 1 offsets into smode: the explicit modes of each frequency */
 	size_t *smode;
 	layout L;
@@ -578,6 +578,9 @@ struct dva_resp_plan {
 	double **slab;  /* allocations the rows live in */
 	size_t nslab, slabcap;
 	size_t bytes;
+	size_t cache_max; /* bytes of node and pair rows kept before a flush */
+	int ee_done;    /* ee rows computed; they live in slab[ee_slab], never flushed */
+	size_t ee_slab;
 };
 
 /* One receptance row to compute: the pair of shape vectors and its residual. */
@@ -587,18 +590,39 @@ typedef struct item {
 	double *dst;
 } item;
 
-/* Computes rows[i] = sum_j pa_j pb_j g_j(w) for all frequencies with one dgemm:
- * (items x J) times G^T (J x 2nf). */
+/* g_j(w) = 1 / (M_j (w_j^2 - w^2 + 2 i zeta_j w_j w)) for every mode, real and
+ * imaginary parts apart; a plain loop the compiler can vectorise. */
+static void modal_row(size_t J, double w, const double *restrict wj2, const double *restrict cj,
+                      const double *restrict im, double *restrict re, double *restrict ie)
+{
+	double w2 = w * w;
+	for (size_t j = 0; j < J; j++) {
+		double a = wj2[j] - w2, b = cj[j] * w, s = im[j] / (a * a + b * b);
+		re[j] = a * s;
+		ie[j] = -b * s;
+	}
+}
+
+/* Computes rows[i] = sum_j pa_j pb_j g_j(w) for all frequencies: the pairwise
+ * products (items x J) times the modal receptances (J x frequencies), real and
+ * imaginary parts apart, by dgemm over blocks of frequencies whose receptances
+ * are generated on the fly (a block fits in cache; the whole grid's would be
+ * J x 2nf doubles, mostly page faults). */
 static int compute_rows(dva_resp_plan *P, item *it, size_t ni, dva_err *e)
 {
 	if (!ni)
 		return 0;
-	size_t J = P->J, nf2 = 2 * P->nf;
-	double *Pm = dva_xcalloc(ni * J, sizeof *Pm, e);
+	size_t J = P->J, nf = P->nf, nf2 = 2 * nf;
+	size_t nb = 32768 / (J ? J : 1);
+	nb = nb < 16 ? 16 : nb;
+	nb = nb > nf ? nf : nb;
+	double *Pm = malloc((ni * J > 0 ? ni * J : 1) * sizeof *Pm);
 	double *out = malloc((ni * nf2 > 0 ? ni * nf2 : 1) * sizeof *out); /* dgemm writes every entry */
-	if (!Pm || !out) {
+	double *G = malloc((2 * nb * J > 0 ? 2 * nb * J : 1) * sizeof *G);
+	if (!Pm || !out || !G) {
 		free(Pm);
 		free(out);
+		free(G);
 		return dva_err_set(e, "out of memory (%zu rows of %zu values)", ni, nf2);
 	}
 	if (P->nslab == P->slabcap) {
@@ -607,6 +631,7 @@ static int compute_rows(dva_resp_plan *P, item *it, size_t ni, dva_err *e)
 		if (!s) {
 			free(Pm);
 			free(out);
+			free(G);
 			return dva_err_set(e, "out of memory");
 		}
 		P->slab = s;
@@ -617,13 +642,25 @@ static int compute_rows(dva_resp_plan *P, item *it, size_t ni, dva_err *e)
 	for (size_t i = 0; i < ni; i++)
 		for (size_t j = 0; j < J; j++)
 			Pm[i * J + j] = it[i].pa[j] * it[i].pb[j];
-	cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)ni, (int)nf2, (int)J, 1.0, Pm, (int)J, P->G,
-	            (int)J, 0.0, out, (int)nf2);
+	for (size_t f0 = 0; f0 < nf; f0 += nb) {
+		size_t nc = nf - f0 < nb ? nf - f0 : nb;
+		for (size_t k = 0; k < nc; k++) {
+			double *re = G + k * J, *ie = G + (nb + k) * J;
+			modal_row(J, P->w[f0 + k], P->wj2, P->cj, P->im, re, ie);
+			for (size_t t = P->soff[f0 + k]; t < P->soff[f0 + k + 1]; t++)
+				re[P->smode[t]] = ie[P->smode[t]] = 0; /* carried explicitly */
+		}
+		cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)ni, (int)nc, (int)J, 1.0, Pm, (int)J, G, (int)J,
+		            0.0, out + f0, (int)nf2);
+		cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)ni, (int)nc, (int)J, 1.0, Pm, (int)J,
+		            G + nb * J, (int)J, 0.0, out + nf + f0, (int)nf2);
+	}
 	free(Pm);
+	free(G);
 	for (size_t i = 0; i < ni; i++) {
 		double *r = out + i * nf2;
 		if (it[i].resid != 0)
-			for (size_t f = 0; f < P->nf; f++)
+			for (size_t f = 0; f < nf; f++)
 				r[f] += it[i].resid;
 		it[i].dst = r;
 	}
@@ -677,27 +714,21 @@ static int pair_grow(dva_resp_plan *P, size_t need, dva_err *e)
 /* Drops the per-node and per-pair rows (the excitation rows stay). */
 static void plan_flush(dva_resp_plan *P)
 {
-	for (size_t i = 1; i < P->nslab; i++)
-		free(P->slab[i]);
-	P->nslab = P->nslab ? 1 : 0;
+	double *keep = P->ee_done ? P->slab[P->ee_slab] : NULL;
+	for (size_t i = 0; i < P->nslab; i++)
+		if (P->slab[i] != keep)
+			free(P->slab[i]);
+	P->nslab = 0;
+	if (keep) {
+		P->slab[0] = keep;
+		P->ee_slab = 0;
+		P->nslab = 1;
+	}
 	P->bytes = 0;
 	memset(P->node, 0, P->m->nn * sizeof *P->node);
 	for (size_t i = 0; i < P->hcap; i++)
 		P->ht[i].a = NONE;
 	P->hcount = 0;
-}
-
-/* g_j(w) = 1 / (M_j (w_j^2 - w^2 + 2 i zeta_j w_j w)) for every mode, real and
- * imaginary parts apart; a plain loop the compiler can vectorise. */
-static void modal_row(size_t J, double w, const double *restrict wj2, const double *restrict cj,
-                      const double *restrict im, double *restrict re, double *restrict ie)
-{
-	double w2 = w * w;
-	for (size_t j = 0; j < J; j++) {
-		double a = wj2[j] - w2, b = cj[j] * w, s = im[j] / (a * a + b * b);
-		re[j] = a * s;
-		ie[j] = -b * s;
-	}
 }
 
 void dva_resp_plan_free(dva_resp_plan *P)
@@ -711,7 +742,7 @@ void dva_resp_plan_free(dva_resp_plan *P)
 	free(P->ht);
 	free(P->node);
 	free(P->ee);
-	free(P->G);
+	free(P->wj2);
 	free(P->soff);
 	free(P->smode);
 	free(P->f_hz);
@@ -731,48 +762,50 @@ dva_resp_plan *dva_resp_plan_new(const dva_model *m, const dva_excitation *x, co
 	P->x = *x;
 	P->nf = nf;
 	P->J = m->nm;
+	P->cache_max = PLAN_CACHE_BYTES;
 	size_t J = m->nm;
 	P->f_hz = dva_xcalloc(nf, sizeof *P->f_hz, e);
 	P->w = dva_xcalloc(nf, sizeof *P->w, e);
-	P->G = malloc((2 * nf * J > 0 ? 2 * nf * J : 1) * sizeof *P->G); /* every entry is written */
-	if (!P->G)
-		dva_err_set(e, "out of memory (%zu modes x %zu frequencies)", J, nf);
 	P->soff = dva_xcalloc(nf + 1, sizeof *P->soff, e);
 	P->node = dva_xcalloc(m->nn, sizeof *P->node, e);
-	if (!P->f_hz || !P->w || !P->G || !P->soff || !P->node || pair_grow(P, 1, e))
+	P->wj2 = dva_xcalloc(3 * (J ? J : 1), sizeof *P->wj2, e);
+	if (!P->f_hz || !P->w || !P->soff || !P->node || !P->wj2 || pair_grow(P, 1, e))
 		goto fail;
-	/* Modal receptances at every frequency; explicit modes are left out (0). */
-	size_t ns = 0, scap = 16;
-	P->smode = dva_xcalloc(scap, sizeof *P->smode, e);
-	if (!P->smode)
-		goto fail;
-	double *wj2 = dva_xcalloc(3 * J, sizeof *wj2, e);
-	if (!wj2)
-		goto fail;
-	double *cj = wj2 + J, *im = cj + J;
+	P->cj = P->wj2 + J;
+	P->im = P->cj + J;
 	for (size_t j = 0; j < J; j++) {
 		double wj = 2 * M_PI * m->freq[j];
-		wj2[j] = wj * wj;
-		cj[j] = 2 * m->zeta[j] * wj;
-		im[j] = 1 / m->mass[j];
+		P->wj2[j] = wj * wj;
+		P->cj[j] = 2 * m->zeta[j] * wj;
+		P->im[j] = 1 / m->mass[j];
 	}
+	/* The explicit modes of each frequency. A mode can only be one when
+	 * zeta_j <= tol / (2 sqrt(1 - tol)) (about tol / 2): the others are skipped. */
+	size_t ns = 0, scap = 16, nlight = 0;
+	size_t *light = dva_xcalloc(J ? J : 1, sizeof *light, e);
+	P->smode = dva_xcalloc(scap, sizeof *P->smode, e);
+	if (!light || !P->smode) {
+		free(light);
+		goto fail;
+	}
+	for (size_t j = 0; j < J; j++)
+		if (m->zeta[j] <= DVA_SINGULAR_TOL)
+			light[nlight++] = j;
 	double tol2 = DVA_SINGULAR_TOL * DVA_SINGULAR_TOL;
 	for (size_t f = 0; f < nf; f++) {
 		double w = 2 * M_PI * f_hz[f];
 		P->f_hz[f] = f_hz[f];
 		P->w[f] = w;
 		P->soff[f] = ns;
-		modal_row(J, w, wj2, cj, im, P->G + f * J, P->G + (nf + f) * J);
-		/* the explicit modes: rare, so a second, cheap pass */
-		double *re = P->G + f * J, *ie = P->G + (nf + f) * J;
-		for (size_t j = 0; j < J; j++) {
-			double a = wj2[j] - w * w, b = cj[j] * w;
-			if (a * a + b * b > tol2 * wj2[j] * wj2[j])
+		for (size_t t = 0; t < nlight; t++) {
+			size_t j = light[t];
+			double a = P->wj2[j] - w * w, b = P->cj[j] * w;
+			if (a * a + b * b > tol2 * P->wj2[j] * P->wj2[j])
 				continue;
 			if (ns == scap) {
 				size_t *sm = realloc(P->smode, 2 * scap * sizeof *sm);
 				if (!sm) {
-					free(wj2);
+					free(light);
 					dva_err_set(e, "out of memory");
 					goto fail;
 				}
@@ -780,35 +813,17 @@ dva_resp_plan *dva_resp_plan_new(const dva_model *m, const dva_excitation *x, co
 				scap *= 2;
 			}
 			P->smode[ns++] = j;
-			re[j] = ie[j] = 0;
 		}
 	}
 	P->soff[nf] = ns;
-	free(wj2);
+	free(light);
 	if (layout_init(&P->L, m, x, 0, e))
 		goto fail;
-	/* Rows among the excitation points. */
-	size_t ne = P->L.ne;
-	P->ee = dva_xcalloc(ne * ne, sizeof *P->ee, e);
-	item *it = dva_xcalloc(ne * ne, sizeof *it, e);
-	if (!P->ee || !it) {
-		free(it);
+	/* The rows among the excitation points come with the first evaluation's
+	 * batch (one pass over the modal receptances instead of two). */
+	P->ee = dva_xcalloc(P->L.ne * P->L.ne, sizeof *P->ee, e);
+	if (!P->ee)
 		goto fail;
-	}
-	size_t ni = 0;
-	for (size_t a = 0; a < ne; a++)
-		for (size_t b = a; b < ne; b++)
-			it[ni++] = (item){P->L.pt[a].phi, P->L.pt[b].phi, resid_pts(m, &P->L.pt[a], &P->L.pt[b]), NULL};
-	if (compute_rows(P, it, ni, e)) {
-		free(it);
-		goto fail;
-	}
-	ni = 0;
-	for (size_t a = 0; a < ne; a++)
-		for (size_t b = a; b < ne; b++, ni++)
-			P->ee[a * ne + b] = P->ee[b * ne + a] = it[ni].dst;
-	free(it);
-	P->bytes = 0; /* the excitation rows are never flushed */
 	return P;
 fail:
 	dva_resp_plan_free(P);
@@ -838,16 +853,17 @@ static int plan_fill(dva_resp_plan *P, dva_err *e)
 					pairs_missing++;
 			}
 		}
-		if (!nodes_missing && !pairs_missing)
+		size_t nee = P->ee_done ? 0 : ne * (ne + 1) / 2;
+		if (!nodes_missing && !pairs_missing && !nee)
 			return 0;
 		size_t bytes = (nodes_missing * (ne + 1) + pairs_missing) * nf2 * sizeof(double);
-		if (pass == 0 && P->bytes + bytes > PLAN_CACHE_BYTES && P->bytes > 0) {
+		if (pass == 0 && P->bytes + bytes > P->cache_max && P->bytes > 0) {
 			plan_flush(P);
 			continue;
 		}
 		if (pair_grow(P, pairs_missing, e))
 			return -1;
-		size_t ni = nodes_missing * (ne + 1) + pairs_missing;
+		size_t ni = nee + nodes_missing * (ne + 1) + pairs_missing;
 		item *it = dva_xcalloc(ni, sizeof *it, e);
 		size_t *who = dva_xcalloc(2 * ni, sizeof *who, e);
 		if (!it || !who) {
@@ -856,14 +872,12 @@ static int plan_fill(dva_resp_plan *P, dva_err *e)
 			return -1;
 		}
 		size_t k = 0;
+		for (size_t a = 0; a < ne && nee; a++)
+			for (size_t b = a; b < ne; b++)
+				it[k++] = (item){L->pt[a].phi, L->pt[b].phi, resid_pts(m, &L->pt[a], &L->pt[b]), NULL};
 		for (size_t p = ne; p < L->np; p++) {
 			size_t a = L->pt[p].node;
 			if (P->node[a])
-				continue;
-			int dup = 0;
-			for (size_t q = ne; q < p; q++)
-				dup |= L->pt[q].node == a;
-			if (dup)
 				continue;
 			for (size_t t = 0; t <= ne; t++) {
 				const rpt *o = t < ne ? &L->pt[t] : &L->pt[p];
@@ -882,19 +896,22 @@ static int plan_fill(dva_resp_plan *P, dva_err *e)
 				}
 				if (pair_find(P, a, b)->a != NONE)
 					continue;
-				int dup = 0;
-				for (size_t r = nodes_missing * (ne + 1); r < k; r++)
-					dup |= who[2 * r] == a && who[2 * r + 1] == b;
-				if (dup)
-					continue;
 				who[2 * k] = a;
 				who[2 * k + 1] = b;
 				it[k++] = (item){m->phi + a * m->nm, m->phi + b * m->nm, resid_nodes(m, a, b), NULL};
 			}
 		int rc = compute_rows(P, it, k, e);
+		if (!rc && nee) {
+			size_t r = 0;
+			for (size_t a = 0; a < ne; a++)
+				for (size_t b = a; b < ne; b++, r++)
+					P->ee[a * ne + b] = P->ee[b * ne + a] = it[r].dst;
+			P->ee_done = 1;
+			P->ee_slab = P->nslab - 1;
+		}
 		if (!rc) {
 			/* A node's ne + 1 rows are consecutive in the slab. */
-			for (size_t r = 0; r < k; r++) {
+			for (size_t r = nee; r < k; r++) {
 				if (who[2 * r + 1] == NONE) {
 					P->node[who[2 * r]] = it[r].dst;
 					r += ne;
@@ -961,6 +978,11 @@ int dva_resp_plan_eval(dva_resp_plan *P, const dva_absorber *a, size_t na, doubl
 	}
 	free(src);
 	return rc;
+}
+
+void dva_resp_plan_set_cache(dva_resp_plan *P, size_t bytes)
+{
+	P->cache_max = bytes;
 }
 
 int dva_resp_plan_eval_at(dva_resp_plan *P, const dva_absorber *a, size_t na, double f_hz, double complex *H,

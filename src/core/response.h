@@ -68,6 +68,9 @@ int dva_resp_plan_eval(dva_resp_plan *p, const dva_absorber *a, size_t na, doubl
 int dva_resp_plan_eval_at(dva_resp_plan *p, const dva_absorber *a, size_t na, double f_hz, double complex *H,
                           dva_err *e);
 void dva_resp_plan_free(dva_resp_plan *p);
+/* Bounds the memory of the cached rows (default 256 MiB): past it the node
+ * and pair rows are dropped and recomputed when needed again. */
+void dva_resp_plan_set_cache(dva_resp_plan *p, size_t bytes);
 
 /* Frequency grids. */
 typedef struct dva_grid {

@@ -490,6 +490,8 @@ static void test_plan(void)
 		dva_resp_plan *p = dva_resp_plan_new(m, &x, f, 300, &e);
 		if (!ok(p != NULL, "plan created (%s input)", motion ? "motion" : "force"))
 			continue;
+		if (motion)
+			dva_resp_plan_set_cache(p, 40000); /* a few rows: flushes every few evaluations */
 		double worst = 0;
 		int rc = 0;
 		for (int it = 0; it < 30 && !rc; it++) {
@@ -511,8 +513,8 @@ static void test_plan(void)
 				worst = d > worst ? d : worst;
 			}
 		}
-		ok(!rc && worst < 1e-10, "plan vs dva_response over 30 changing absorber sets (%s input): %.1e %s",
-		   motion ? "motion" : "force", worst, rc ? e.msg : "");
+		ok(!rc && worst < 1e-10, "plan vs dva_response over 30 changing absorber sets (%s input%s): %.1e %s",
+		   motion ? "motion" : "force", motion ? ", tiny cache" : "", worst, rc ? e.msg : "");
 		dva_resp_plan_free(p);
 	}
 	dva_model_free(m);
