@@ -90,6 +90,7 @@ typedef struct tui {
 	FILE *timing;          /* DVA_TUI_TIMING: key-to-redraw times, for the benchmark */
 	struct timespec key_t0;
 	int timing_pending;
+	int progress_shown;
 } tui;
 
 static tui *T;
@@ -645,6 +646,12 @@ static int run_command(tui *t, const char *text)
 	int design = text_is_design(text);
 	const dva_run_opts *o = t->have_opts ? &t->opts : NULL;
 	int r = dva_run_text(t->s, text, "<tui>", o);
+	if (t->progress_shown) {
+		/* the job is over: its bar goes */
+		t->progress_shown = 0;
+		if (t->msg_attr == A_BOLD)
+			t->msg[0] = 0;
+	}
 	if (tui_interrupt) {
 		snprintf(t->msg, sizeof t->msg, "interrupted: what was found so far is kept");
 		t->msg_attr = A_BOLD;
@@ -732,7 +739,7 @@ static void fe_progress(dva_frontend *fe, const char *what, double frac)
 		frac = 0;
 	if (frac > 1)
 		frac = 1;
-	int bar = t->W - 40 > 10 ? t->W - 40 : 10, k = (int)lround(frac * bar);
+	int bar = t->W - 52 > 10 ? t->W - 52 : 10, k = (int)lround(frac * bar);
 	char b[1024];
 	int n = snprintf(b, sizeof b, "%-20.20s [", what ? what : "working");
 	for (int i = 0; i < bar && n < (int)sizeof b - 32; i++)
@@ -740,6 +747,7 @@ static void fe_progress(dva_frontend *fe, const char *what, double frac)
 	snprintf(b + n, sizeof b - n, "] %3.0f%%  Ctrl-C stops", 100 * frac);
 	snprintf(t->msg, sizeof t->msg, "%s", b);
 	t->msg_attr = A_BOLD;
+	t->progress_shown = 1;
 	paint(t);
 	doupdate();
 	if (frac >= 1)

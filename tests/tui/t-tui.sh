@@ -132,8 +132,28 @@ ok $? "the absorbers added before Ctrl-C are kept, the rest never ran"
 type_line "echo still-here"
 wait_for "still-here" 20
 ok $? "the prompt answers after the interrupt"
+
+# Ctrl-C during a sweep: the progress bar shows, the rows computed so far
+# stay in the results pane, and the prompt answers
+type_line "model plate lx 2.4 ly 1.6 thickness 10mm nx 25 ny 17 modes 240; band 10 40; freq 5 100 points 2000"
+type_line "dva add s1 node 213 mu 0.02 tune denhartog mode 1"
+wait_for " s1 " 20
+type_line "sweep mu 0.001:0.3:0.001 retune optimize"
+wait_for "Ctrl-C stops" 30
+ok $? "a progress bar during the sweep"
+[ -n "$DVA_DEBUG" ] && screen | sed "s/^/# /"
+keys C-c
+wait_for "points done" 60
+ok $? "Ctrl-C stops the sweep"
+wait_idle 20
+screen > "$tmp/sweep"
+grep -q "interrupted: [0-9]* of 300 points done" "$tmp/sweep" && grep -q "^│0\.[0-9]* *213 " "$tmp/sweep"
+ok $? "the rows found before Ctrl-C are shown"
+type_line "echo after-sweep"
+wait_for "after-sweep" 20
+ok $? "the prompt answers after the sweep"
 type_line "quit"
 wait_exit 20
-ok $? "quit after the interrupt"
+ok $? "quit after the interrupts"
 
 done_testing
