@@ -10,6 +10,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -317,6 +318,22 @@ dva_model *dva_dvam_parse(const void *buf, size_t len, const char *name, dva_err
 	return m;
 }
 
+/* Asks for transparent huge pages over the big shape array before it is
+ * first touched: a 160 MB model then takes 80 page faults instead of 40,000,
+ * which matters most in virtual machines. Only advice: failure is harmless. */
+void uff_huge_pages(void *p, size_t n)
+{
+#ifdef MADV_HUGEPAGE
+	uintptr_t a = ((uintptr_t)p + (2u << 20) - 1) & ~(uintptr_t)((2u << 20) - 1);
+	uintptr_t b = ((uintptr_t)p + n) & ~(uintptr_t)((2u << 20) - 1);
+	if (b > a)
+		madvise((void *)a, b - a, MADV_HUGEPAGE);
+#else
+	(void)p;
+	(void)n;
+#endif
+}
+
 static int read_full(int fd, void *p, size_t n)
 {
 	unsigned char *b = p;
@@ -359,6 +376,7 @@ dva_model *dva_dvam_read(const char *path, dva_err *e)
 	m = new_model(&h, &nb, &rn, e);
 	if (!m)
 		goto out;
+	uff_huge_pages(m->phi, h.nn * h.nm * sizeof *m->phi);
 	section s[8];
 	size_t ns = sections(m, nb, rn, s);
 	hash hs;

@@ -1112,6 +1112,7 @@ static dva_model *assemble(acc *a, const char *name, const char *name2, dva_err 
 	m = dva_model_new(nk, a->nm, e);
 	if (!m)
 		goto fail;
+	uff_huge_pages(m->phi, nk * a->nm * sizeof *m->phi);
 	/* model node index of each kept file node, in file order */
 	long *pos = malloc(a->nn * sizeof *pos);
 	free(cnt);

@@ -47,6 +47,17 @@ static inline const char *tu_write(const char *name, const char *text, size_t le
 		perror(p);
 		exit(2);
 	}
+	/* the fuzz seeds are the files the tests write */
+	const char *seeds = getenv("DVA_UFF_SEEDS");
+	if (seeds && *seeds) {
+		char q[600];
+		snprintf(q, sizeof q, "%.400s/%.190s", seeds, name);
+		FILE *g = fopen(q, "wb");
+		if (g) {
+			fwrite(text, 1, len, g);
+			fclose(g);
+		}
+	}
 	return p;
 }
 
