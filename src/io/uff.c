@@ -652,19 +652,22 @@ static int keep_mode(acc *a, const uff_cur *c, const mode_head *h, size_t n, dou
 			return 0;
 		}
 	}
+	/* the file's mass unit in kg: from 164 (force s^2 / length), else the
+	 * caller's (units mm-t-s) */
+	double mfac = a->u.given ? a->u.length / a->u.force : a->o->mass_unit > 0 ? a->o->mass_unit : 1;
 	if (m.mass_missing)
 		m.mass = 1;
 	else
-		m.mass *= a->u.length / a->u.force; /* file mass unit -> kg */
+		m.mass *= mfac;
 	if (n == 0)
 		return uff_fail(c, e, "expected node values for the mode of line %ld, found none", h->line);
 	m.val = malloc(n * sizeof *m.val);
 	if (!m.val)
 		return dva_err_set(e, "out of memory");
 	memcpy(m.val, a->tmp, n * sizeof *m.val);
-	if (m.mass_missing && a->u.given) {
+	if (m.mass_missing && mfac != 1) {
 		/* mass-normalised shapes carry 1/sqrt(mass unit) */
-		double s = sqrt(a->u.force / a->u.length);
+		double s = 1 / sqrt(mfac);
 		for (size_t i = 0; i < n; i++)
 			m.val[i] *= s;
 	}

@@ -210,6 +210,10 @@ static void test_units(void)
 	m = load(tu_writes("nounits.unv", three_modes(1)), NULL, &o, &e);
 	ok(m && fabs(m->nodes[dva_model_find(m, 3)].y - 2e-3) < 1e-18, "no 164: length_unit 1e-3 applies to coordinates");
 	dva_model_free(m);
+	o.mass_unit = 1e3;
+	m = load(tu_path("nounits.unv"), NULL, &o, &e);
+	ok(m && m->mass[0] == 1e3 && m->mass[1] == 3e3, "no 164: mass_unit 1e3 (mm-t-s) applies to modal masses");
+	dva_model_free(m);
 }
 
 /* Builds a complex mode from a known real one and checks the conversion,
