@@ -385,7 +385,9 @@ dva_model *dva_csv_load(const char *path, const char *path2, const dva_load_opts
 	csvm c;
 	memset(&c, 0, sizeof c);
 	dva_mb b;
-	dva_mb_init(&b, path, o);
+	dva_load_opts oo = *o;
+	oo.mass_unit = 1; /* CSV models are in kg */
+	dva_mb_init(&b, path, &oo);
 	dva_model *m = NULL;
 	if (read_file(&c, path, o, e))
 		goto out;

@@ -272,6 +272,7 @@ static int row(dvm *d, char **w, size_t *col, size_t nw, dva_err *e)
  * builder once the file is known to be good up to there. */
 typedef struct moderow {
 	double f, m, z;
+	long line;
 } moderow;
 
 dva_model *dva_dvm_load(const char *path, const char *path2, const dva_load_opts *o, dva_err *e)
@@ -298,6 +299,7 @@ dva_model *dva_dvm_load(const char *path, const char *path2, const dva_load_opts
 	}
 	dva_load_opts oo = *o;
 	oo.length_unit = 1; /* applied here, from the file's own units line */
+	oo.mass_unit = 1;   /* dva files are in kg */
 	dva_mb_init(&d.b, path, &oo);
 	if (dva_lines_open(&d.L, path, o, e))
 		goto out;
@@ -373,15 +375,17 @@ dva_model *dva_dvm_load(const char *path, const char *path2, const dva_load_opts
 					dva_parse_field(w[2], strlen(w[2]), &ms);
 				if (nw == 4)
 					dva_parse_field(w[3], strlen(w[3]), &z);
-				mr[nmr++] = (moderow){f, ms, z};
+				mr[nmr++] = (moderow){f, ms, z, d.L.line};
 			}
 			continue;
 		}
 		if (d.sec == S_SHAPES && d.got == 0) {
 			/* first shapes row: the modes are complete, hand them to the builder */
-			for (size_t j = 0; j < nmr; j++)
+			for (size_t j = 0; j < nmr; j++) {
+				d.b.line = mr[j].line;
 				if (dva_mb_mode(&d.b, mr[j].f, mr[j].m, mr[j].z, e) < 0)
 					goto out;
+			}
 		}
 		if (row(&d, w, col, nw, e))
 			goto out;

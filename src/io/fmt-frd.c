@@ -74,7 +74,7 @@ static int data_line(const dva_lines *L, int longfmt, int cont, long *node, doub
 	return 0;
 }
 
-static int parse(const char *path, const dva_load_opts *o, const frd_cb *cb, dva_err *e)
+static int parse(const char *path, const dva_load_opts *o, const frd_cb *cb, long *nlines, dva_err *e)
 {
 	dva_lines L;
 	if (dva_lines_open(&L, path, o, e))
@@ -231,6 +231,8 @@ static int parse(const char *path, const dva_load_opts *o, const frd_cb *cb, dva
 		dva_io_warn(o, "%s: no end record (9999): the file may be truncated", path);
 	rc = 0;
 out:
+	if (nlines)
+		*nlines = L.line;
 	dva_lines_close(&L);
 	return rc;
 }
@@ -281,6 +283,7 @@ static int ld_block(void *d, int is_mode, double freq, double gm, long line, dva
 	double m = isnan(gm) ? 1.0 : gm;
 	if (!(m > 0))
 		return dva_err_set(e, "%s:%ld: generalised mass (1PGM) must be > 0, found %g", f->path, line, gm);
+	f->b.line = line;
 	int k = dva_mb_mode(&f->b, freq, m * f->o->mass_unit, 0, e);
 	if (k < 0)
 		return -1;
@@ -405,14 +408,16 @@ dva_model *dva_frd_load(const char *path, const char *path2, const dva_load_opts
 	double *dat = NULL;
 	size_t ndat = 0;
 	frd_cb cb = {ld_block, ld_value, ld_node, &f};
-	if (parse(path, o, &cb, e))
+	long nl = 0;
+	if (parse(path, o, &cb, &nl, e))
 		goto out;
 	if (!f.nblocks) {
+		/* the whole file was read: point at its end */
 		if (f.nstatic)
-			dva_err_set(e, "%s: no mode blocks (1PMODE), only %ld static DISP blocks: for residual flexibility use 'load residual'",
-			            path, f.nstatic);
+			dva_err_set(e, "%s:%ld: end of file: no mode blocks (1PMODE), only %ld static DISP blocks: for residual flexibility use 'load residual'",
+			            path, nl, f.nstatic);
 		else
-			dva_err_set(e, "%s: no DISP result blocks of a *FREQUENCY step", path);
+			dva_err_set(e, "%s:%ld: end of file without DISP result blocks of a *FREQUENCY step", path, nl);
 		goto out;
 	}
 	if (path2) {
@@ -510,7 +515,7 @@ int dva_frd_static_flex(const char *path, const dva_load_opts *o, double **G, dv
 		return dva_err_set(e, "out of memory");
 	}
 	frd_cb cb = {st_block, st_value, NULL, &s};
-	if (parse(path, o, &cb, e))
+	if (parse(path, o, &cb, NULL, e))
 		goto fail;
 	if ((size_t)(s.k + 1) != s.n) {
 		dva_err_set(e, "%s: %ld static DISP blocks for %zu loaded nodes (one static step per node)", path,

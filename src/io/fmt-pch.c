@@ -140,6 +140,7 @@ dva_model *dva_pch_load(const char *path, const char *path2, const dva_load_opts
 					continue;
 				}
 				last_mode = (long)mode;
+				b.line = L.line;
 				kept = dva_mb_mode(&b, sqrt(lam) / (2 * M_PI), NAN, 0, e);
 				if (kept < 0)
 					goto out;
@@ -231,7 +232,7 @@ dva_model *dva_pch_load(const char *path, const char *path2, const dva_load_opts
 		goto out;
 	}
 	if (!b.seen) {
-		dva_err_set(e, "%s: no $EIGENVECTOR block with $EIGENVALUE lines", path);
+		dva_err_set(e, "%s:%ld: end of file without an $EIGENVECTOR block with $EIGENVALUE lines", path, L.line);
 		goto out;
 	}
 	m = dva_mb_finish(&b, o->dof, e);

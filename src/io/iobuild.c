@@ -267,6 +267,7 @@ void dva_mb_free(dva_mb *b)
 		free(b->shape[j]);
 	free(b->shape);
 	free(b->lenshape);
+	free(b->mline);
 	free(b->rlab);
 	free(b->resid);
 	memset(b, 0, sizeof *b);
@@ -362,7 +363,10 @@ int dva_mb_mode(dva_mb *b, double f_hz, double mass, double zeta, dva_err *e)
 		size_t *l = realloc(b->lenshape, cap * sizeof *l);
 		if (l)
 			b->lenshape = l;
-		if (!f || !m || !z || !s || !l)
+		long *ml = realloc(b->mline, cap * sizeof *ml);
+		if (ml)
+			b->mline = ml;
+		if (!f || !m || !z || !s || !l || !ml)
 			return dva_err_set(e, "out of memory");
 		b->capm = cap;
 	}
@@ -372,6 +376,7 @@ int dva_mb_mode(dva_mb *b, double f_hz, double mass, double zeta, dva_err *e)
 	b->zeta[j] = zeta;
 	b->shape[j] = NULL;
 	b->lenshape[j] = 0;
+	b->mline[j] = b->line;
 	b->cur = (int)j;
 	return 1;
 }
@@ -476,7 +481,11 @@ dva_model *dva_mb_finish(dva_mb *b, char dof, dva_err *e)
 		for (size_t k = 0; k < nn; k++) {
 			size_t i = idx[k];
 			if (i >= b->lenshape[j] || isnan(b->shape[j][i])) {
-				dva_err_set(e, "%s: mode %zu has no value at node %ld", b->path, j + 1, b->nodes[i].label);
+				if (b->mline[j] > 0)
+					dva_err_set(e, "%s:%ld: mode %zu (starting here) has no value at node %ld", b->path,
+					            b->mline[j], j + 1, b->nodes[i].label);
+				else
+					dva_err_set(e, "%s: mode %zu has no value at node %ld", b->path, j + 1, b->nodes[i].label);
 				free(idx);
 				return NULL;
 			}
@@ -493,7 +502,7 @@ dva_model *dva_mb_finish(dva_mb *b, char dof, dva_err *e)
 		m->freq[j] = b->freq[j];
 		m->zeta[j] = b->zeta[j];
 		if (isnan(b->mass[j]) || b->mass[j] == 0) {
-			m->mass[j] = 1.0;
+			m->mass[j] = o && o->mass_unit > 0 ? o->mass_unit : 1.0;
 			assumed = 1;
 		} else {
 			m->mass[j] = b->mass[j];
@@ -545,8 +554,11 @@ dva_model *dva_mb_finish(dva_mb *b, char dof, dva_err *e)
 		goto fail;
 	}
 	if (assumed)
-		dva_io_warn(o, "%s: modal masses missing or zero: shapes taken as mass-normalised (M = 1)",
-		            b->path);
+		dva_io_warn(o, "%s: modal masses missing or zero: shapes taken as mass-normalised (M = 1%s)",
+		            b->path, o && o->mass_unit != 1 ? " tonne" : "");
+	if (b->nr && b->nm < (size_t)b->seen)
+		dva_io_warn(o, "%s: the residual flexibility was computed with all %ld modes of the file; the %ld left out are not added back to it",
+		            b->path, b->seen, b->seen - (long)b->nm);
 	return m;
 fail:
 	free(idx);

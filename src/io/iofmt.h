@@ -101,6 +101,8 @@ typedef struct dva_mb {
 	size_t *lenshape;
 	long seen;          /* modes met in the file (kept or not) */
 	int cur;            /* index of the current mode, -1: skipped */
+	long line;          /* set by the reader: the line the next mode starts on (for messages) */
+	long *mline;        /* per kept mode: its line, 0 unknown */
 	int any_mass_missing;
 	/* residual */
 	size_t nr;

@@ -82,7 +82,7 @@ static const errcase cases[] = {
 	 "freq.frd:3:13:", "frequency"},
 	{"node.frd", "    1C\n    2C  2   1\n -1      abc1 0.00000E+00 0.00000E+00 0.00000E+00\n -3\n", "node.frd:3:4:",
 	 "node number"},
-	{"none.frd", "    1C\n 9999\n", "none.frd:", "no DISP"},
+	{"none.frd", "    1C\n 9999\n", "none.frd:2:", "without DISP"},
 	{"unknownnode.frd",
 	 "    1C\n    2C  2   1\n -1         1 0.00000E+00 0.00000E+00 0.00000E+00\n -3\n    1PMODE     1\n"
 	 "  100CL  101 1.00000E+01         1                     2    1MODAL      1\n"
@@ -92,7 +92,7 @@ static const errcase cases[] = {
 	 "binary"},
 	/* Nastran punch */
 	{"empty.pch", "", "empty.pch:1:", "empty"},
-	{"noeig.pch", "$TITLE = X\n", "noeig.pch:", "no $EIGENVECTOR"},
+	{"noeig.pch", "$TITLE = X\n", "noeig.pch:1:", "without an $EIGENVECTOR"},
 	{"lam.pch", "$EIGENVECTOR\n$EIGENVALUE = -1.0E+00  MODE = 1\n", "lam.pch:2:14:", "must be > 0"},
 	{"lamword.pch", "$EIGENVECTOR\n$EIGENVALUE = abc  MODE = 1\n", "lamword.pch:2:14:", "EIGENVALUE"},
 	{"nomode.pch", "$EIGENVECTOR\n$EIGENVALUE = 1.0E+04\n", "nomode.pch:2:", "MODE = n"},
@@ -111,7 +111,7 @@ static const errcase cases[] = {
 	 "         2       G      1.000000E+00      2.000000E+00      3.000000E+00\n"
 	 "$EIGENVECTOR\n$EIGENVALUE = 2.0E+04  MODE = 2\n"
 	 "         1       G      1.000000E+00      2.000000E+00      3.000000E+00\n",
-	 "missing.pch:", "mode 2 has no value at node 2"},
+	 "missing.pch:6:", "mode 2 (starting here) has no value at node 2"},
 };
 
 int main(void)

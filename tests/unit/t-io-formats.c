@@ -219,6 +219,12 @@ static void test_dvm(void)
 	   "dvm: modes 2..3, nodes {1,3}, 'units mm' in the file");
 	dva_model_free(m);
 	o.nodes = NULL;
+	/* a residual computed with all the file's modes: dropping modes is said */
+	m = load(put("res3.dvm", "nodes\n1 0 0 0\nmodes\n1 10 1\n2 20 1\nshapes\n1 1 1\nresidual 1\n1 1e-9\n"), NULL,
+	         &o, &e);
+	ok(m && m->nm == 1 && m->nr == 1 && strstr(warned, "not added back"),
+	   "dvm: a mode range on a file with a residual warns that dropped modes are not added back");
+	dva_model_free(m);
 	o.mode_lo = 4;
 	o.mode_hi = 5;
 	m = load(p, NULL, &o, &e);
@@ -494,6 +500,15 @@ static void test_pch(void)
 	m = load(p, c, &o, &e);
 	ok(m && dva_model_phi(m, 1, 0) == -0.4 && m->nodes[1].x == 1.5 && m->nodes[1].y == 2 && !strstr(warned, "origin"),
 	   "pch: dof x, coordinates from a second file");
+	dva_model_free(m);
+
+	/* a mass-normalised solver model in mm, tonne, s: M = 1 tonne = 1000 kg */
+	dva_load_opts_init(&o);
+	o.length_unit = 1e-3;
+	o.mass_unit = 1e3;
+	m = load(p, c, &o, &e);
+	ok(m && m->mass[0] == 1000 && m->nodes[1].x == 1.5e-3 && strstr(warned, "M = 1 tonne"),
+	   "pch: mm-t-s: assumed modal mass 1000 kg, coordinates in mm");
 	dva_model_free(m);
 
 	dva_model *a = random_model(5, 3, 0);
