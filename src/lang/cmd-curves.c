@@ -77,7 +77,8 @@ const dva_cmd_entry cmd_curves_keep_entry = {
 const dva_cmd_entry cmd_curves_clear_entry = {
 	.name = "curves clear",
 	.summary = "forget the stored curves",
-	.help = "",
+	.help = "Drops every stored curve (kept ones and sweep points); the bare and coupled\n"
+	        "curves of the current design stay.",
 	.args = no_args,
 	.flags = CMD_DESIGN,
 	.exec = clear_exec,
