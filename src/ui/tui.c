@@ -1036,8 +1036,14 @@ static char **complete(const char *text, int start, int end)
 			cand_clear();
 			return NULL; /* readline completes file names */
 		}
-		if (prevspec && prevspec->type == ARG_CHOICE && prevspec->choices) {
-			const char *p = prevspec->choices;
+		const dva_argspec *choice = prevspec && prevspec->type == ARG_CHOICE ? prevspec : NULL;
+		if (!prevspec)
+			/* a positional choice (response accelerance|...) */
+			for (const dva_argspec *a = match->args; a && a->key && !choice; a++)
+				if ((a->flags & ARG_POSITIONAL) && a->type == ARG_CHOICE && a->choices && nw == matched_words)
+					choice = a;
+		if (choice && choice->choices) {
+			const char *p = choice->choices;
 			while (*p) {
 				const char *bar = strchr(p, '|');
 				size_t k = bar ? (size_t)(bar - p) : strlen(p);
@@ -1305,7 +1311,9 @@ int dva_tui_run(dva_session *s, const dva_run_opts *o)
 
 	dva_err e;
 	if (dva_state_path("history", t->hist, sizeof t->hist, &e) == 0) {
-		read_history(t->hist);
+		/* append_history needs the file to exist */
+		if (read_history(t->hist) != 0)
+			write_history(t->hist);
 	} else
 		t->hist[0] = 0;
 	rl_catch_signals = 0;

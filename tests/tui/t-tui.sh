@@ -75,6 +75,23 @@ resize 120 40
 wait_for "modes (1)" 5
 ok $? "back at 120x40 the modes pane returns"
 
+# Tab completion: a command word, a keyword, an absorber name, a choice
+keys -l "mod"; keys Tab
+wait_for "dva> model" 5
+ok $? "Tab completes a command word (mod -> model)"
+keys C-u
+keys -l "dva set t"; keys Tab
+wait_for "dva> dva set tmd" 5
+ok $? "Tab completes an absorber name"
+keys -l "ze"; keys Tab
+wait_for "dva> dva set tmd zeta" 5
+ok $? "Tab completes a keyword of the command"
+keys C-u
+keys -l "response acc"; keys Tab
+wait_for "dva> response accelerance" 5
+ok $? "Tab completes a choice"
+keys C-u
+
 type_line "help"
 wait_for "─ help ─" 5 || wait_for " help " 5
 ok $? "help opens in the results pane"
@@ -84,6 +101,21 @@ wait_exit 10
 ok $? "quit leaves the workbench"
 [ "$(cat "$tmp/exit" 2>/dev/null)" = "0" ]
 ok $? "exit status 0"
+grep -qx "dva add tmd node 1 mu 0.05 tune denhartog" "$XDG_STATE_HOME/dva/history"
+ok $? "typed commands are in the history file"
+
+# TERM=dumb and --no-tui give the plain prompt
+for how in "TERM=dumb --" "-- --no-tui"; do
+	start 100 30 $how
+	wait_for "dva>" 10
+	type_line "model sdof freq 10Hz mass 100kg"
+	wait_for "model: one mode" 10
+	screen > "$tmp/plain"
+	! grep -qF "absorbers" "$tmp/plain" && ! grep -qF "results" "$tmp/plain"
+	ok $? "plain prompt without panes ($how)"
+	type_line "quit"
+	wait_exit 10
+done
 
 # a golden screen in ASCII (LC_ALL=C): no braille, a fixed design
 rm -f "$XDG_STATE_HOME/dva/history"
