@@ -24,6 +24,8 @@
 #define DVA_SINGULAR_TOL 1e-3
 #define NONE ((size_t)-1)
 #define PLAN_CACHE_BYTES ((size_t)256 << 20)
+/* Two dense complex matrices of this order: 2 x 16 n^2 bytes, 0.5 GB at 4000. */
+#define DVA_FULL_MAX 4000
 
 /* Complex products and reciprocals written out: C's operators guard against
  * infinities and NaNs through library calls (__muldc3, __divdc3), which
@@ -1152,6 +1154,12 @@ static int full_response(const dva_model *m, const dva_absorber *a, size_t na, c
 		if (a[n].on)
 			ab[N++] = &a[n];
 	size_t n = m->nm + 2 * N + x->nin;
+	if (n > DVA_FULL_MAX) {
+		free(ab);
+		return dva_err_set(e, "the full solver handles at most %d unknowns (modes + absorbers + inputs), this "
+		                      "model needs %zu: use the fast solver",
+		                   DVA_FULL_MAX, n);
+	}
 	size_t *modes = dva_xcalloc(m->nm, sizeof *modes, e);
 	double complex *A = dva_xcalloc(n * n, sizeof *A, e);
 	double complex *B = dva_xcalloc(n + N, sizeof *B, e);

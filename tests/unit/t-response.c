@@ -551,6 +551,20 @@ static void test_validation(void)
 	x = force_at(0, 0, DVA_RECEPTANCE);
 	x.nin = 0;
 	ok(dva_response(m, NULL, 0, &x, DVA_SOLVER_FAST, &f, 1, &H, &e) == -1, "no input rejected: %s", e.msg);
+	dva_model *big = dva_model_new(1, 4200, &e);
+	big->nodes[0].label = 1;
+	for (size_t j = 0; j < 4200; j++) {
+		big->freq[j] = 1 + (double)j;
+		big->mass[j] = 1;
+		big->zeta[j] = 0.01;
+		big->phi[j] = 1;
+	}
+	dva_model_finish(big, &e);
+	x = force_at(0, 0, DVA_RECEPTANCE);
+	ok(dva_response(big, NULL, 0, &x, DVA_SOLVER_FULL, &f, 1, &H, &e) == -1 && strstr(e.msg, "fast solver"),
+	   "full solver refuses a system too large for memory: %s", e.msg);
+	ok(dva_response(big, NULL, 0, &x, DVA_SOLVER_FAST, &f, 1, &H, &e) == 0, "the fast solver takes it");
+	dva_model_free(big);
 	dva_model_free(m);
 }
 
