@@ -43,6 +43,8 @@ static void hash_init(hash *h)
 /* n is a multiple of 8; words keep their lane across calls */
 static void hash_add(hash *h, const void *p, size_t n)
 {
+	if (!n)
+		return;
 	const unsigned char *b = p;
 	size_t nw = n / 8;
 	uint64_t k = h->nwords;
@@ -309,7 +311,8 @@ dva_model *dva_dvam_parse(const void *buf, size_t len, const char *name, dva_err
 	size_t ns = sections(m, nb, rn, s);
 	const unsigned char *p = b + DVAM_HEAD;
 	for (size_t i = 0; i < ns; i++) {
-		memcpy(s[i].p, p, s[i].n);
+		if (s[i].n)
+			memcpy(s[i].p, p, s[i].n);
 		p += s[i].n;
 	}
 	m = finish(m, &h, nb, rn, name, e);

@@ -161,8 +161,9 @@ static int read_58(fn_acc *a, uff_cur *c, int binary, const long bh[4], dva_err 
 		}
 		for (size_t k = 0; k < total; k++)
 			if (!isfinite(data[k])) {
+				double bad = data[k];
 				free(data);
-				return uff_fail(c, e, "expected finite numbers in the binary data, found %g at value %zu", data[k], k + 1);
+				return uff_fail(c, e, "expected finite numbers in the binary data, found %g at value %zu", bad, k + 1);
 			}
 		for (const char *q = c->p; q < c->p + bh[3]; q++)
 			if (*q == '\n')
