@@ -86,8 +86,20 @@ static int impulse(dva_tf_fn tf, void *data, size_t m, double fs, double *h, dva
 			}
 	}
 	if (!rc) {
+		/* A response that does not fall off (a transmissibility tends to a
+		 * constant) is cut at Nyquist, and a jump there rings like 1/t through
+		 * the whole impulse response. A cos^2 taper from 0.8 to 1 of Nyquist
+		 * removes the jump: the carried signal is band-limited to 0.8 f_N
+		 * (410 Hz at 1024 Hz, where every comfort weighting is below 0.01). */
+		for (size_t k = 0; k < nb; k++) {
+			double r = (double)k / (double)(nb - 1);
+			if (r > DVA_XFER_TAPER) {
+				double c = cos(0.5 * M_PI * (r - DVA_XFER_TAPER) / (1 - DVA_XFER_TAPER));
+				H[k] *= c * c;
+			}
+		}
 		H[0] = creal(H[0]);
-		H[nb - 1] = creal(H[nb - 1]); /* Nyquist bin of a real response */
+		H[nb - 1] = 0;
 		rc = irfft_first(H, m, h, m, e);
 	}
 	free(f);

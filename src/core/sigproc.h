@@ -40,8 +40,11 @@ typedef struct dva_xfer_info {
  * [m/2, 7m/8) holds less than DVA_XFER_TAIL of its energy (or m reaches the
  * signal length); the last eighth of h is its negative-time part (the ringing
  * that sampling a response like T ~ 1/f leaves before t = 0). The convolution
- * is linear (zero padding to >= n + m), so nothing wraps around. */
+ * is linear (zero padding to >= n + m), so nothing wraps around. Above
+ * DVA_XFER_TAPER of Nyquist tf is tapered to 0 (see sigproc.c). */
 #define DVA_XFER_TAIL 1e-10
+/* tf is tapered (cos^2) from this fraction of Nyquist to Nyquist */
+#define DVA_XFER_TAPER 0.8
 int dva_xfer_apply(dva_xfer *t, dva_tf_fn tf, void *data, double *y, dva_xfer_info *info, dva_err *e);
 
 /* One-sided PSD, (m/s^2)^2/Hz at f_k = k df, k = 0 .. nf-1. */

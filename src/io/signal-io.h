@@ -13,9 +13,11 @@ dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_
 dva_signal *dva_wav_load_signal(const char *path, const dva_signal_opts *o, dva_err *e);
 
 /* Writes s as CSV: a "# rate HZ" comment, a header of the channel names with
- * their unit, one row per sample (%.*g with digits significant digits) in
- * unit_scale units (1e-3: mm/s^2, anything else m/s^2). Atomic. */
-int dva_io_write_signal_csv(const dva_signal *s, const char *path, int digits, double unit_scale, dva_err *e);
+ * their unit, one row per sample in unit_scale units (1e-3: mm/s^2, anything
+ * else m/s^2): with decimals >= 0 fixed-point with that many decimals, else
+ * %.*g with digits significant digits. Atomic. */
+int dva_io_write_signal_csv(const dva_signal *s, const char *path, int digits, int decimals, double unit_scale,
+                            dva_err *e);
 
 /* Two columns, frequency (Hz) and PSD ((m/s^2)^2/Hz), '#' comments, an
  * optional header line. Allocates *f and *S. */

@@ -1,12 +1,13 @@
 /* Writes signals as CSV (what `signal save` does): a rate comment, a header
  * with names and units, one row per sample. */
+#include <math.h>
 #include <stdio.h>
 
 #include "signal-io.h"
 
 typedef struct csvw {
 	const dva_signal *s;
-	int digits;
+	int digits, decimals;
 	double scale;
 } csvw;
 
@@ -20,16 +21,24 @@ static int write_csv(FILE *f, const void *data, dva_err *e)
 		fprintf(f, "%s%s [%s]", k ? "," : "", s->name[k][0] ? s->name[k] : "a", unit);
 	fputc('\n', f);
 	for (size_t i = 0; i < s->n; i++) {
-		for (size_t k = 0; k < s->naxes; k++)
-			fprintf(f, "%s%.*g", k ? "," : "", w->digits, s->data[k * s->n + i] / w->scale);
+		for (size_t k = 0; k < s->naxes; k++) {
+			double v = s->data[k * s->n + i] / w->scale;
+			if (w->decimals >= 0) {
+				/* no "-0" for values that round to zero */
+				double p = pow(10, w->decimals), r = round(v * p) / p;
+				fprintf(f, "%s%.*f", k ? "," : "", w->decimals, r == 0 ? 0.0 : r);
+			} else
+				fprintf(f, "%s%.*g", k ? "," : "", w->digits, v);
+		}
 		if (fputc('\n', f) == EOF)
 			return dva_err_set(e, "write failed");
 	}
 	return 0;
 }
 
-int dva_io_write_signal_csv(const dva_signal *s, const char *path, int digits, double unit_scale, dva_err *e)
+int dva_io_write_signal_csv(const dva_signal *s, const char *path, int digits, int decimals, double unit_scale,
+                            dva_err *e)
 {
-	csvw w = {s, digits < 1 ? 6 : digits > 17 ? 17 : digits, unit_scale == 1e-3 ? 1e-3 : 1};
+	csvw w = {s, digits < 1 ? 6 : digits > 17 ? 17 : digits, decimals > 12 ? 12 : decimals, unit_scale == 1e-3 ? 1e-3 : 1};
 	return dva_write_atomic(path, write_csv, &w, e);
 }

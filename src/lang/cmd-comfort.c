@@ -266,8 +266,8 @@ static int exec_signal_save(dva_ctx *c)
 	if (need_signal(c))
 		return -1;
 	double unit = !strcmp(dva_str(c, "units", "m/s^2"), "mm/s^2") ? 1e-3 : 1;
-	int digits = (int)dva_num(c, "digits", 6);
-	if (dva_io_write_signal_csv(c->s->signal, dva_str(c, "file", NULL), digits, unit, c->e))
+	int digits = (int)dva_num(c, "digits", 6), decimals = dva_has(c, "decimals") ? (int)dva_num(c, "decimals", 0) : -1;
+	if (dva_io_write_signal_csv(c->s->signal, dva_str(c, "file", NULL), digits, decimals, unit, c->e))
 		return dva_fail(c, "file", "%s", c->e->msg);
 	return 0;
 }
@@ -275,7 +275,8 @@ static int exec_signal_save(dva_ctx *c)
 static const dva_argspec signal_save_args[] = {
 	{.key = "file", .type = ARG_FILE, .flags = ARG_POSITIONAL | ARG_REQUIRED, .meta = "FILE.csv"},
 	{.key = "units", .type = ARG_CHOICE, .choices = "m/s^2|mm/s^2"},
-	{.key = "digits", .type = ARG_INT, .lo = 1, .hi = 17, .meta = "N"},
+	{.key = "digits", .type = ARG_INT, .lo = 1, .hi = 17, .meta = "N", .group = "precision"},
+	{.key = "decimals", .type = ARG_INT, .lo = 0, .hi = 12, .meta = "N", .group = "precision"},
 	{0},
 };
 
@@ -283,7 +284,8 @@ const dva_cmd_entry cmd_signal_save_entry = {
 	.name = "signal save",
 	.summary = "write the loaded signal as CSV",
 	.help = "A '# rate HZ' comment, a header of channel names with their unit, one row per sample\n"
-	        "with N significant digits (default 6). 'load signal' reads it back.",
+	        "with N significant digits (default 6), or with a fixed number of decimals (decimals 0\n"
+	        "with units mm/s^2 keeps files small). 'load signal' reads it back.",
 	.args = signal_save_args,
 	.flags = CMD_NOJOURNAL,
 	.exec = exec_signal_save,

@@ -115,7 +115,7 @@ int main(void)
 		w->axis[1] = 'y';
 		char path[256];
 		snprintf(path, sizeof path, "%s/w.csv", dir);
-		ok(dva_io_write_signal_csv(w, path, 8, 1e-3, &e) == 0, "write CSV in mm/s^2");
+		ok(dva_io_write_signal_csv(w, path, 8, -1, 1e-3, &e) == 0, "write CSV in mm/s^2");
 		s = load(path, NULL, NULL, 0, &e);
 		ok(s && s->rate == 1024 && s->naxes == 2 && s->axis[0] == 'z' && s->axis[1] == 'y', "read back: rate and axes");
 		double d = 0;
