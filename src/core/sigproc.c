@@ -90,7 +90,10 @@ static int impulse(dva_tf_fn tf, void *data, size_t m, double fs, double *h, dva
 		 * constant) is cut at Nyquist, and a jump there rings like 1/t through
 		 * the whole impulse response. A cos^2 taper from 0.8 to 1 of Nyquist
 		 * removes the jump: the carried signal is band-limited to 0.8 f_N
-		 * (410 Hz at 1024 Hz, where every comfort weighting is below 0.01). */
+		 * (410 Hz at 1024 Hz, where every comfort weighting is below 0.01).
+		 * The taper is zero-phase: its few milliseconds of pre-ringing make the
+		 * last milliseconds of the carried record (where the input beyond the
+		 * record is missing) slightly off; nothing else. */
 		for (size_t k = 0; k < nb; k++) {
 			double r = (double)k / (double)(nb - 1);
 			if (r > DVA_XFER_TAPER) {

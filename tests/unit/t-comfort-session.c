@@ -79,7 +79,9 @@ int main(void)
 		ok(rc == 0, "carry %s (impulse response %zu samples)", k ? "with absorber" : "bare", info.m);
 		double complex T = T_by_hand(f0, k ? &a : NULL);
 		double worst = 0;
-		for (size_t i = n / 2; i < n; i++) {
+		/* the band limit near Nyquist (sigproc.h) smears the last few ms, where
+		 * the input beyond the record is missing: leave out the last 0.1 s */
+		for (size_t i = n / 2; i < n - (size_t)(0.1 * fs); i++) {
 			double want = A * cabs(T) * sin(2 * M_PI * f0 * (double)i / fs + carg(T));
 			worst = fmax(worst, fabs(y[i] - want));
 		}
