@@ -38,28 +38,23 @@ int dva_lines_open(dva_lines *L, const char *path, const dva_load_opts *o, dva_e
 
 int dva_lines_next(dva_lines *L, dva_err *e)
 {
-	size_t n = 0;
-	int c;
-	while ((c = getc(L->f)) != EOF) {
-		if (n + 2 > L->cap) {
-			size_t cap = L->cap ? 2 * L->cap : 256;
-			char *b = realloc(L->buf, cap);
-			if (!b)
-				return dva_err_set(e, "%s:%ld: out of memory", L->path, L->line + 1);
-			L->buf = b;
-			L->cap = cap;
-		}
-		if (c == '\n')
-			break;
-		if (c == 0)
-			return dva_err_set(e, "%s:%ld:%zu: binary data (a NUL byte) in a text file", L->path,
-			                   L->line + 1, n + 1);
-		L->buf[n++] = (char)c;
-	}
-	if (ferror(L->f))
-		return dva_err_set(e, "%s:%ld: read error: %s", L->path, L->line + 1, strerror(errno));
-	if (c == EOF && n == 0)
+	errno = 0;
+	ssize_t got = getline(&L->buf, &L->cap, L->f);
+	if (got < 0) {
+		if (ferror(L->f))
+			return dva_err_set(e, "%s:%ld: read error: %s", L->path, L->line + 1, strerror(errno));
+		if (errno == ENOMEM)
+			return dva_err_set(e, "%s:%ld: out of memory", L->path, L->line + 1);
 		return 0;
+	}
+	size_t n = (size_t)got;
+	/* a NUL inside a line: not text (getline counts it, string functions would stop there) */
+	const char *nul = memchr(L->buf, 0, n);
+	if (nul)
+		return dva_err_set(e, "%s:%ld:%zu: binary data (a NUL byte) in a text file", L->path, L->line + 1,
+		                   (size_t)(nul - L->buf) + 1);
+	if (n && L->buf[n - 1] == '\n')
+		n--;
 	if (n && L->buf[n - 1] == '\r')
 		n--;
 	L->buf[n] = 0;
