@@ -176,7 +176,24 @@ static int exec_contrib(dva_ctx *c)
 	if (!non)
 		snprintf(title, sizeof title, "modal contributions at %.6g Hz (|H| %.6g)", f, cabs(Tb));
 	dva_table *t = dva_table_new(title, non ? 6 : 4, head);
-	for (size_t i = 0; i < m->nm && i < top; i++) {
+	/* top K: the K largest by magnitude, still listed by signed share */
+	double cut = -1;
+	if (top < m->nm) {
+		double *mag = malloc(m->nm * sizeof *mag);
+		for (size_t i = 0; i < m->nm; i++)
+			mag[i] = b[i].mag_share;
+		for (size_t i = 1; i < m->nm; i++)
+			for (size_t q = i; q > 0 && mag[q] > mag[q - 1]; q--) {
+				double tmp = mag[q];
+				mag[q] = mag[q - 1], mag[q - 1] = tmp;
+			}
+		cut = mag[top - 1];
+		free(mag);
+	}
+	for (size_t i = 0, shown = 0; i < m->nm && shown < top; i++) {
+		if (b[i].mag_share < cut)
+			continue;
+		shown++;
 		size_t r = dva_table_row(t);
 		dva_table_set(t, r, 0, "%zu", b[i].mode + 1);
 		dva_table_num(t, r, 1, m->freq[b[i].mode]);
@@ -210,7 +227,7 @@ const dva_cmd_entry cmd_contrib_entry = {
 	        "with the total positive, out of phase negative; the column sums to 100),\n"
 	        "magnitude_pct = 100 |c_j| / sum |c_k|. With active absorbers two more columns\n"
 	        "give the same for the coupled system's modal coordinates (Eq. 5-8). top K\n"
-	        "shows the first K modes.\nExample: contrib at 33.6Hz top 5",
+	        "shows the K modes of largest magnitude (still sorted by signed share).\nExample: contrib at 33.6Hz top 5",
 	.args = contrib_args,
 	.flags = CMD_NOJOURNAL,
 	.exec = exec_contrib,

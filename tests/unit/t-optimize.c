@@ -47,6 +47,12 @@ static int run(size_t n, unsigned long seed, dva_opt_abs *out, dva_opt_result *r
 	return rc;
 }
 
+static int stop_after(void *data)
+{
+	int *n = data;
+	return ++*n > 300;
+}
+
 int main(void)
 {
 	dva_err e;
@@ -94,6 +100,51 @@ int main(void)
 		ok(run(n, 7, out2, &r2, p) == 0 && memcmp(out, out2, n * sizeof *out) == 0 && r.value == r2.value,
 		   "%zu absorbers: the same seed repeats exactly", n);
 	}
+
+	/* robust: minimise the worst case over the primary's frequency scaled by 0.95, 1, 1.05 */
+	double sc[3] = {0.95, 1.0, 1.05};
+	dva_excitation x = {.nin = 1, .in = {0}, .out = 0, .kind = DVA_RECEPTANCE};
+	size_t cand = 0;
+	dva_dplan_spec rs = {.model = &sdof, .x = &x, .f_hz = f, .nf = nf, .cand = &cand, .nc = 1, .scale = sc, .ns = 3};
+	dva_dplan *pr = dva_dplan_new(&rs, &e);
+	dva_opt_abs init1 = {0, 0.95 * freq1, 0.1, 0.05}, rob, nom;
+	dva_opt_spec o = {.plan = pr, .n = 1, .init = &init1, .vary_freq = 1, .vary_zeta = 1, .fmin = 0.7 * freq1,
+	                  .fmax = 1.2 * freq1, .zmin = 0.003, .zmax = 0.5, .obj = DVA_OBJ_PEAK, .seed = 1};
+	ok(dva_optimize(&o, &rob, &r, &e) == 0, "robust optimisation");
+	o.plan = p;
+	ok(dva_optimize(&o, &nom, &r2, &e) == 0, "nominal optimisation");
+	double wr, mr, wn, mn;
+	dva_opt_evaluate(pr, &rob, 1, DVA_OBJ_PEAK, NULL, NULL, &wr, &mr, &e);
+	dva_opt_evaluate(pr, &nom, 1, DVA_OBJ_PEAK, NULL, NULL, &wn, &mn, &e);
+	is_close(wr, r.value, 1e-12, 0, "robust result's value is its worst case");
+	ok(wr < 0.98 * wn, "robust design's worst case %.4f below the nominal design's %.4f", wr, wn);
+	/* the worst case checked on separately scaled primaries with the closed form */
+	double worst = 0;
+	for (int k = 0; k < 3; k++) {
+		/* primary w_s -> s w_s: ratios mu, f/s, zeta, and |X k_s/F| = |X k/F| s^2 */
+		double mu1 = rob.m, fr = rob.f / freq1 / sc[k], z1 = rob.zeta;
+		double pk1 = 0;
+		for (size_t i = 0; i < nf; i++) {
+			double a = dva_sdof_amp(f[i] / freq1 / sc[k], 0, 1, &mu1, &fr, &z1) / (sc[k] * sc[k]);
+			if (a > pk1)
+				pk1 = a;
+		}
+		worst = fmax(worst, pk1);
+	}
+	is_close(wr, worst, 1e-6, 0, "worst case equals the closed form on the scaled primaries");
+
+	/* cancellation: stops, keeps the best design so far, which evaluates to the reported value */
+	int calls = 0;
+	o.plan = p, o.cancel = stop_after, o.cancel_data = &calls;
+	int rc = dva_optimize(&o, &nom, &r, &e);
+	ok(rc == 0 && r.stopped, "cancel stops the run");
+	/* 300 polled evaluations, plus the starting design and the final report */
+	ok(r.nevals <= 302, "stopped at the first poll after the request (%zu evaluations)", r.nevals);
+	double wv;
+	dva_opt_evaluate(p, &nom, 1, DVA_OBJ_PEAK, NULL, NULL, &wv, NULL, &e);
+	ok(wv == r.value && r.value <= r.start, "the kept design is the best so far (%.4f <= start %.4f)", r.value,
+	   r.start);
+	dva_dplan_free(pr);
 	dva_dplan_free(p);
 	return done_testing();
 }
