@@ -30,10 +30,12 @@ static double eval_design(job *j, double pw, double *worst, double *mean)
 		d[k].cand = j->cur[k].cand, d[k].m = j->cur[k].m;
 		dva_opt_to_kc(&j->cur[k], &d[k].k, &d[k].c);
 	}
+	for (size_t k = 0; k < s->nfixed; k++)
+		d[s->n + k] = s->fixed[k];
 	size_t ns = dva_dplan_ns(s->plan);
 	double wv = -INFINITY, wex = -INFINITY, sum = 0, sumex = 0;
 	for (size_t sc = 0; sc < ns; sc++) {
-		if (dva_dplan_response(s->plan, sc, d, s->n, j->H))
+		if (dva_dplan_response(s->plan, sc, d, s->n + s->nfixed, j->H))
 			return HUGE_VAL;
 		double v, vex;
 		if (s->obj == DVA_OBJ_COMFORT) {
@@ -268,8 +270,9 @@ int dva_opt_evaluate(const dva_dplan *p, const dva_opt_abs *a, size_t n, dva_obj
 
 int dva_optimize(const dva_opt_spec *s, dva_opt_abs *out, dva_opt_result *r, dva_err *e)
 {
-	if (s->n == 0 || s->n > DVA_DPLAN_MAXABS)
-		return dva_err_set(e, "optimize: between 1 and %d absorbers (got %zu)", DVA_DPLAN_MAXABS, s->n);
+	if (s->n == 0 || s->n + s->nfixed > DVA_DPLAN_MAXABS)
+		return dva_err_set(e, "optimize: between 1 and %d absorbers in all (got %zu)", DVA_DPLAN_MAXABS,
+		                   s->n + s->nfixed);
 	if (s->obj == DVA_OBJ_COMFORT && !s->ext)
 		return dva_err_set(e, "objective comfort needs a loaded signal");
 	if (s->vary_freq && !(s->fmin > 0 && s->fmax > s->fmin))

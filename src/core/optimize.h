@@ -30,6 +30,8 @@ typedef struct dva_opt_spec {
 	const dva_dplan *plan;
 	size_t n;                   /* absorbers, 1..DVA_DPLAN_MAXABS */
 	const dva_opt_abs *init;    /* starting design (n entries): also the values of fixed variables */
+	const dva_dabs *fixed;      /* other absorbers that act but are not optimised (cand: plan index) */
+	size_t nfixed;              /* n + nfixed <= DVA_DPLAN_MAXABS */
 	int vary_freq, vary_zeta, vary_mass, vary_node;
 	double fmin, fmax;          /* frequency bounds, Hz */
 	double zmin, zmax;          /* damping bounds */

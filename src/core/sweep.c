@@ -40,7 +40,7 @@ static int one_point(shared *sh, size_t i, double complex *H, dva_err *e)
 		d.mode[k] = -1;
 	if (s->setup(s->setup_data, i, &d, e))
 		return -1;
-	if (d.n > DVA_DPLAN_MAXABS)
+	if (d.n + s->nfixed > DVA_DPLAN_MAXABS)
 		return dva_err_set(e, "point %zu: too many absorbers (%zu)", i + 1, d.n);
 	if (s->retune == DVA_RETUNE_RULE) {
 		for (size_t k = 0; k < d.n; k++)
@@ -55,6 +55,7 @@ static int one_point(shared *sh, size_t i, double complex *H, dva_err *e)
 		dva_opt_result r;
 		dva_opt_abs best[DVA_DPLAN_MAXABS];
 		o.plan = s->band, o.n = d.n, o.init = d.a;
+		o.fixed = s->fixed, o.nfixed = s->nfixed;
 		o.progress = NULL;
 		o.cancel = s->cancel, o.cancel_data = s->cancel_data;
 		if (dva_optimize(&o, best, &r, e))
@@ -67,8 +68,10 @@ static int one_point(shared *sh, size_t i, double complex *H, dva_err *e)
 		a[k].cand = d.a[k].cand, a[k].m = d.a[k].m;
 		dva_opt_to_kc(&d.a[k], &a[k].k, &a[k].c);
 	}
+	for (size_t k = 0; k < s->nfixed; k++)
+		a[d.n + k] = s->fixed[k];
 	size_t nf = dva_dplan_nf(s->band);
-	if (dva_dplan_response(s->band, 0, a, d.n, H))
+	if (dva_dplan_response(s->band, 0, a, d.n + s->nfixed, H))
 		return dva_err_set(e, "point %zu: the coupled system is singular", i + 1);
 	row->peak = dva_objective_value(DVA_OBJ_PEAK, H, nf, 0);
 	row->mean = dva_objective_value(DVA_OBJ_MEAN, H, nf, 0);
@@ -81,7 +84,7 @@ static int one_point(shared *sh, size_t i, double complex *H, dva_err *e)
 		row->curve = malloc(nff * sizeof *row->curve);
 		if (!row->curve)
 			return dva_err_set(e, "out of memory");
-		if (dva_dplan_response(s->full, 0, a, d.n, row->curve))
+		if (dva_dplan_response(s->full, 0, a, d.n + s->nfixed, row->curve))
 			return dva_err_set(e, "point %zu: the coupled system is singular", i + 1);
 		if (s->comfort)
 			row->comfort = s->comfort(s->comfort_data, dva_dplan_freqs(s->full), row->curve, nff);

@@ -37,6 +37,8 @@ typedef struct dva_sweep_spec {
 	int retune;                /* DVA_RETUNE_* */
 	dva_rule rule;
 	dva_opt_spec opt;          /* template for DVA_RETUNE_OPTIMIZE: plan, n, init are set per point */
+	const dva_dabs *fixed;     /* other absorbers acting at every point, not swept nor retuned */
+	size_t nfixed;
 	dva_ext_objective comfort; /* evaluated on the full curve when set */
 	void *comfort_data;
 	unsigned nthreads;         /* 0 or 1: the calling thread only */

@@ -439,6 +439,36 @@ static size_t cand_of(const size_t *cand, size_t nc, size_t node)
 	return 0;
 }
 
+/* The active absorbers not in idx act as fixed ones: their nodes are appended
+ * to the candidates (after the first keep entries, which stay as they are). */
+static int add_fixed(dva_ctx *c, const size_t *idx, size_t n, size_t **cand, size_t *nc, dva_dabs *fixed,
+                     size_t *nfixed, size_t room)
+{
+	const dva_session *s = c->s;
+	*nfixed = 0;
+	for (size_t i = 0; i < s->na; i++) {
+		int in = 0;
+		for (size_t k = 0; k < n; k++)
+			in |= idx[k] == i;
+		if (in || !s->abs[i].on)
+			continue;
+		if (*nfixed >= room)
+			return dva_fail(c, NULL, "at most %d absorbers in all", DVA_DPLAN_MAXABS);
+		size_t q = 0;
+		while (q < *nc && (*cand)[q] != s->abs[i].node)
+			q++;
+		if (q == *nc) {
+			size_t *nw = realloc(*cand, (*nc + 1) * sizeof *nw);
+			if (!nw)
+				return dva_fail(c, NULL, "out of memory");
+			*cand = nw;
+			nw[(*nc)++] = s->abs[i].node;
+		}
+		fixed[(*nfixed)++] = (dva_dabs){q, s->abs[i].m, s->abs[i].k, s->abs[i].c};
+	}
+	return 0;
+}
+
 static int objective_of(dva_ctx *c, dva_objective *o)
 {
 	const char *w = dva_str(c, "objective", "peak");
@@ -462,6 +492,10 @@ static int exec_optimize(dva_ctx *c)
 	memset(&cf, 0, sizeof cf);
 	if (pick_abs(c, "names", idx, &n) || parse_vary(c, &vf, &vz, &vm, &vn) || objective_of(c, &obj) ||
 	    comfort_init(c, &cf, obj == DVA_OBJ_COMFORT) || candidates(c, &g, idx, n, vn, &cand, &nc))
+		goto out;
+	dva_dabs fixed[DVA_DPLAN_MAXABS];
+	size_t nfixed = 0;
+	if (add_fixed(c, idx, n, &cand, &nc, fixed, &nfixed, DVA_DPLAN_MAXABS - n))
 		goto out;
 	double total = 0;
 	for (size_t k = 0; k < n; k++)
@@ -498,7 +532,7 @@ static int exec_optimize(dva_ctx *c)
 		if (!(init[k].zeta > 0))
 			init[k].zeta = 0.05;
 	}
-	dva_opt_spec o = {.plan = plan, .n = n, .init = init, .vary_freq = vf, .vary_zeta = vz, .vary_mass = vm,
+	dva_opt_spec o = {.plan = plan, .n = n, .init = init, .fixed = fixed, .nfixed = nfixed, .vary_freq = vf, .vary_zeta = vz, .vary_mass = vm,
 	                  .vary_node = vn, .fmin = g.lo * 0.8, .fmax = g.hi * 1.2, .zmin = 0.002, .zmax = 0.5,
 	                  .obj = obj, .ext = cf.have ? comfort_fn : NULL, .ext_data = &cf,
 	                  .seed = (unsigned long)dva_num(c, "seed", 1), .cancel = cancel_fn, .cancel_data = s,
@@ -584,6 +618,7 @@ const dva_cmd_entry cmd_optimize_entry = {
 	        "the exact objective, then passes over the candidate nodes. The same seed repeats\n"
 	        "exactly. robust PCT: every modal frequency scaled by 1-PCT, 1 and 1+PCT; the\n"
 	        "worst case is minimised and the mean reported. Ctrl-C stops and keeps the best.\n"
+	        "Active absorbers not named act unchanged during the optimisation.\n"
 	        "Example: optimize all band 30 40 objective peak vary freq,zeta,node total-mu 0.04",
 	.args = optimize_args,
 	.flags = CMD_DESIGN | CMD_LONG,
@@ -747,6 +782,14 @@ static int run_sweep(dva_ctx *c, int what)
 			}
 		}
 	}
+	dva_dabs fixed[DVA_DPLAN_MAXABS];
+	size_t nfixed = 0, maxn = what == 1 ? 0 : n;
+	if (what == 1)
+		for (size_t q = 0; q < npts; q++)
+			maxn = vals[q] > (double)maxn ? (size_t)vals[q] : maxn;
+	if (add_fixed(c, what == 1 ? NULL : idx, what == 1 ? 0 : n, &cand, &nc, fixed, &nfixed,
+	              DVA_DPLAN_MAXABS - maxn))
+		goto out;
 	k.cand = cand, k.nc = nc, k.vals = vals, k.nv = npts;
 	band = mkplan(c, &g, 1, cand, nc, NULL, 0);
 	full = band ? mkplan(c, &g, 0, cand, nc, NULL, 0) : NULL;
@@ -756,6 +799,7 @@ static int run_sweep(dva_ctx *c, int what)
 	dva_sweep_spec sp = {.model = m, .band = band, .full = full, .npoints = npts, .setup = sweep_setup,
 	                     .setup_data = &k, .nthreads = 2, .cancel = cancel_fn, .cancel_data = s,
 	                     .progress = progress_sweep, .progress_data = s, .comfort = cf.have ? comfort_fn : NULL,
+	                     .fixed = fixed, .nfixed = nfixed,
 	                     .comfort_data = &cf};
 	if (!strcmp(rt, "optimize")) {
 		sp.retune = DVA_RETUNE_OPTIMIZE;
@@ -899,8 +943,9 @@ static const dva_argspec sweep_map_args[] = {
 	"and damping by the optimiser, objective peak by default; retune none). Columns: the\n"                   \
 	"value, the node and frequency of the (first) absorber, peak and mean of |H| over the\n"                  \
 	"band, reduction_pct = 100 (1 - peak / bare peak), and comfort (6 a_ZP95^Wb) when a\n"                    \
-	"signal is loaded at the input. Every point's curve is kept for plot. Points run on\n"                     \
-	"two threads; the results do not depend on it."
+	"signal is loaded at the input. Active absorbers that are not swept act at every\n"                     \
+	"point unchanged. Every point's curve is kept for plot. Points run on two threads;\n"                    \
+	"the results do not depend on it."
 
 const dva_cmd_entry cmd_sweep_mu_entry = {
 	.name = "sweep mu",
