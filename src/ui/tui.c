@@ -474,8 +474,15 @@ static void draw_status(tui *t)
 		const char *src = s->model->source;
 		/* a file name shows without its directory; a description as it is */
 		const char *base = strchr(src, ' ') ? NULL : strrchr(src, '/');
-		n += snprintf(b + n, sizeof b - n, " dva | %.40s: %zu modes, %zu nodes", base ? base + 1 : src,
-		              s->model->nm, s->model->nn);
+		const char *name = base ? base + 1 : src;
+		/* a description is cut before its details: "plate 2.4 x 1.6 m, ..." */
+		int len = (int)strcspn(name, "(,");
+		if (len > 36)
+			len = 36;
+		while (len > 0 && name[len - 1] == ' ')
+			len--;
+		n += snprintf(b + n, sizeof b - n, " dva | %.*s: %zu modes, %zu nodes", len, name, s->model->nm,
+		              s->model->nn);
 	} else
 		n += snprintf(b + n, sizeof b - n, " dva | no model");
 	static const char *const kind[] = { "receptance", "mobility", "accelerance", "transmissibility" };
