@@ -252,7 +252,9 @@ static int curve_by_plan(tui *t, dva_err *e)
 		plan_drop(t);
 		if (dva_session_freqs(s, &t->plan_f, &t->plan_nf, e) < 0)
 			return -1;
-		t->plan = dva_resp_plan_new(s->model, &x, t->plan_f, t->plan_nf, e);
+		/* the plan keeps a pointer to the excitation: it lives in t */
+		t->plan_x = x;
+		t->plan = dva_resp_plan_new(s->model, &t->plan_x, t->plan_f, t->plan_nf, e);
 		t->plan_bare = malloc((t->plan_nf ? t->plan_nf : 1) * sizeof *t->plan_bare);
 		t->plan_with = malloc((t->plan_nf ? t->plan_nf : 1) * sizeof *t->plan_with);
 		if (!t->plan || !t->plan_bare || !t->plan_with ||
@@ -262,7 +264,6 @@ static int curve_by_plan(tui *t, dva_err *e)
 		}
 		t->plan_model = s->model;
 		t->plan_msig = msig;
-		t->plan_x = x;
 		t->plan_grid = s->grid;
 	}
 	size_t non = 0;
