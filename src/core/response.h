@@ -58,7 +58,8 @@ int dva_excitation_check(const dva_model *m, const dva_excitation *x, dva_err *e
  * receptance rows to the excitation points and, per pair of attachment nodes,
  * their mutual row; an evaluation then costs one small solve per frequency
  * (plus one dgemm for nodes not seen before). The model must stay alive and
- * unchanged while the plan lives; f_hz is copied. */
+ * unchanged while the plan lives; f_hz is copied. An evaluation updates the
+ * caches: one plan serves one thread at a time. */
 typedef struct dva_resp_plan dva_resp_plan;
 dva_resp_plan *dva_resp_plan_new(const dva_model *m, const dva_excitation *x, const double *f_hz, size_t nf,
                                  dva_err *e);
