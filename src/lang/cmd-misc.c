@@ -80,12 +80,8 @@ const dva_cmd_entry cmd_set_timer_entry = {
 static int exec_echo(dva_ctx *c)
 {
 	const dva_argval *v = dva_arg(c, "text");
-	char buf[4096] = "";
-	for (int k = 0; v && k < v->n; k++) {
-		if (k)
-			strncat(buf, " ", sizeof buf - strlen(buf) - 1);
-		strncat(buf, v->tok[k]->text, sizeof buf - strlen(buf) - 1);
-	}
+	char buf[4096];
+	dva_join_values(v, buf, sizeof buf);
 	dva_out(c->s, "%s\n", buf);
 	return 0;
 }
@@ -188,12 +184,8 @@ static int exec_help(dva_ctx *c)
 			dva_out(s, "  %-16s %s\n", dva_cmd_table[i]->name, dva_cmd_table[i]->summary);
 		return 0;
 	}
-	char name[256] = "";
-	for (int k = 0; k < v->n; k++) {
-		if (k)
-			strncat(name, " ", sizeof name - strlen(name) - 1);
-		strncat(name, v->tok[k]->text, sizeof name - strlen(name) - 1);
-	}
+	char name[256];
+	dva_join_values(v, name, sizeof name);
 	const dva_cmd_entry *e = dva_cmd_find(name);
 	if (!e) {
 		/* a verb with subcommands: list them */

@@ -241,7 +241,10 @@ const dva_cmd_entry cmd_modes_entry = {
 	.exec = exec_modes,
 };
 
-static int keep_and_replace(dva_ctx *c, unsigned char *keep)
+/* Truncates the model to the modes flagged in keep (which it frees).
+ * Absorbers keep their nodes; their target modes are renumbered, and one that
+ * targets a dropped mode is an error (key names the argument to blame). */
+static int keep_and_replace(dva_ctx *c, unsigned char *keep, const char *key)
 {
 	dva_session *s = c->s;
 	size_t kept = 0;
@@ -249,13 +252,29 @@ static int keep_and_replace(dva_ctx *c, unsigned char *keep)
 		kept += keep[j] != 0;
 	if (!kept) {
 		free(keep);
-		return dva_fail(c, NULL, "that would keep no mode");
+		return dva_fail(c, key, "that would keep no mode");
+	}
+	for (size_t i = 0; i < s->na; i++) {
+		long j = s->abs[i].mode;
+		if (j >= 0 && !keep[j]) {
+			free(keep);
+			return dva_fail(c, key, "absorber %s targets mode %ld (%.6g Hz): keep it or retarget first",
+			                s->abs[i].name, j + 1, s->model->freq[j]);
+		}
 	}
 	dva_model *m = dva_model_copy(s->model, c->e);
 	if (!m || dva_model_keep_modes(m, keep, c->e)) {
 		free(keep);
 		dva_model_free(m);
 		return dva_fail(c, NULL, "%s", c->e->msg);
+	}
+	for (size_t i = 0; i < s->na; i++) {
+		long j = s->abs[i].mode, nj = 0;
+		if (j < 0)
+			continue;
+		for (long q = 0; q < j; q++)
+			nj += keep[q] != 0;
+		s->abs[i].mode = nj;
 	}
 	free(keep);
 	dva_session_replace_model(s, m);
@@ -282,24 +301,7 @@ static int exec_keep(dva_ctx *c)
 		}
 		keep[(size_t)jj - 1] = 1;
 	}
-	for (size_t i = 0; i < c->s->na; i++) {
-		long j = c->s->abs[i].mode;
-		if (j >= 0 && !keep[j]) {
-			free(keep);
-			return dva_fail(c, "range", "absorber %s targets mode %ld: keep it or retarget first",
-			                c->s->abs[i].name, j + 1);
-		}
-	}
-	/* renumber absorber target modes */
-	for (size_t i = 0; i < c->s->na; i++) {
-		long j = c->s->abs[i].mode, nj = 0;
-		if (j < 0)
-			continue;
-		for (long q = 0; q < j; q++)
-			nj += keep[q] != 0;
-		c->s->abs[i].mode = nj;
-	}
-	return keep_and_replace(c, keep);
+	return keep_and_replace(c, keep, "range");
 }
 
 static const dva_argspec keep_args[] = {
@@ -329,23 +331,7 @@ static int exec_fmax(dva_ctx *c)
 		return dva_fail(c, NULL, "out of memory");
 	for (size_t j = 0; j < m->nm; j++)
 		keep[j] = m->freq[j] <= f;
-	for (size_t i = 0; i < c->s->na; i++) {
-		long j = c->s->abs[i].mode;
-		if (j >= 0 && !keep[j]) {
-			free(keep);
-			return dva_fail(c, "f", "absorber %s targets mode %ld (%.6g Hz) above %.6g Hz",
-			                c->s->abs[i].name, j + 1, m->freq[j], f);
-		}
-	}
-	for (size_t i = 0; i < c->s->na; i++) {
-		long j = c->s->abs[i].mode, nj = 0;
-		if (j < 0)
-			continue;
-		for (long q = 0; q < j; q++)
-			nj += keep[q] != 0;
-		c->s->abs[i].mode = nj;
-	}
-	return keep_and_replace(c, keep);
+	return keep_and_replace(c, keep, "f");
 }
 
 static const dva_argspec fmax_args[] = {
@@ -378,8 +364,9 @@ static int exec_damping(dva_ctx *c)
 	for (size_t k = 0; k < n; k++) {
 		double jj = v ? v->list[k] : (double)k + 1;
 		if (jj < 1 || jj > (double)m->nm) {
+			size_t nm = m->nm;
 			dva_model_free(m);
-			return dva_fail(c, "range", "no mode %g: the model has modes 1 to %zu", jj, m->nm);
+			return dva_fail(c, "range", "no mode %g: the model has modes 1 to %zu", jj, nm);
 		}
 		m->zeta[(size_t)jj - 1] = z;
 	}

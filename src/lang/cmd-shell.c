@@ -11,12 +11,8 @@
 static int exec_shell(dva_ctx *c)
 {
 	const dva_argval *v = dva_arg(c, "command");
-	char cmd[4096] = "";
-	for (int k = 0; v && k < v->n; k++) {
-		if (k)
-			strncat(cmd, " ", sizeof cmd - strlen(cmd) - 1);
-		strncat(cmd, v->tok[k]->text, sizeof cmd - strlen(cmd) - 1);
-	}
+	char cmd[4096];
+	dva_join_values(v, cmd, sizeof cmd);
 	fflush(stdout);
 	int st = system(cmd);
 	if (st == -1)

@@ -66,3 +66,13 @@ void dva_fmt_modes(const dva_model *m, char *buf, size_t len)
 	}
 	snprintf(buf, len, "%.6g .. %.6g Hz", lo, hi);
 }
+
+void dva_join_values(const dva_argval *v, char *buf, size_t len)
+{
+	buf[0] = 0;
+	for (int k = 0; v && k < v->n; k++) {
+		if (k)
+			strncat(buf, " ", len - strlen(buf) - 1);
+		strncat(buf, v->tok[k]->text, len - strlen(buf) - 1);
+	}
+}

@@ -16,6 +16,9 @@ int dva_valid_name(const char *s);
 /* Formats a frequency range of the model's modes: "12.5 .. 41.7 Hz". */
 void dva_fmt_modes(const dva_model *m, char *buf, size_t len);
 
+/* The texts of an argument's value tokens joined by spaces (echo, shell, help). */
+void dva_join_values(const dva_argval *v, char *buf, size_t len);
+
 /* Tables shared by printing and export commands. */
 dva_table *dva_absorbers_table(const dva_session *s);
 dva_table *dva_modes_table(const dva_model *m, const double *list, size_t n);

@@ -554,7 +554,12 @@ int dva_args_parse(const dva_cmd_entry *c, const dva_cmdline *cl, size_t first, 
 		const dva_argspec *kw = NULL;
 		int amb = 0;
 		char cands[256] = "";
-		int leading = pi < first_kw && !seen_kw;
+		/* a leading positional that takes words (a name) takes this token even
+		 * if it looks like a keyword; one that takes numbers cannot, so the
+		 * word is a keyword after all ("node near X Y") */
+		int wordy = pi < nspec && (c->args[pi].type == ARG_WORD || c->args[pi].type == ARG_FILE ||
+		                           c->args[pi].type == ARG_CHOICE);
+		int leading = pi < first_kw && !seen_kw && wordy;
 		if (t->kind == TOK_WORD && !leading)
 			kw = match_keyword(c, t->text, &amb, cands, sizeof cands);
 		if (amb)
