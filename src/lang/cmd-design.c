@@ -14,6 +14,7 @@
 #include "../core/sigproc.h"
 #include "../core/sweep.h"
 #include "cmdutil.h"
+#include "comfort-session.h"
 
 /* ---------- shared: grid, band, plans, comfort ---------- */
 
@@ -78,8 +79,8 @@ static dva_dplan *mkplan(dva_ctx *c, const dgrid *g, int band, const size_t *can
 	return p;
 }
 
-/* The comfort index from the loaded input signal (vertical, EN 12299 6 a_ZP95^Wb
- * estimated from the input PSD and the transmissibility). */
+/* Comfort: the comfort area's fast PSD estimate as the optimiser's objective
+ * (comfort-session.h), and its time-domain prediction for the sweep tables. */
 typedef struct comfort {
 	int have;
 	dva_comfort_est est;
@@ -95,23 +96,14 @@ static double comfort_fn(void *data, const double *f, const double complex *H, s
 	return v;
 }
 
-static int comfort_init(dva_ctx *c, comfort *k, int need)
+static int comfort_init(dva_ctx *c, comfort *k)
 {
 	memset(k, 0, sizeof *k);
 	const dva_signal *g = c->s->signal;
-	if (!g || g->at_output || c->s->kind != DVA_TRANSMISSIBILITY) {
-		if (need)
-			return dva_fail(c, "objective",
-			                "objective comfort needs a signal loaded at the input and response transmissibility");
-		return 0;
-	}
-	size_t ax = 0;
-	for (size_t a = 0; a < g->naxes; a++)
-		if (g->axis[a] == 'z')
-			ax = a;
-	if (dva_psd_welch(g->data + ax * g->n, g->n, g->rate, 8.0, &k->est.psd, c->e))
-		return dva_fail(c, NULL, "%s", c->e->msg);
-	k->est.w = DVA_W_WB, k->est.factor = 6.0, k->est.p95 = 1;
+	if (!g || g->at_output)
+		return dva_fail(c, "objective", "objective comfort needs a signal loaded at the input (load signal FILE at input)");
+	if (dva_comfort_estimator(c->s, &k->est, c->e))
+		return dva_fail(c, "objective", "%s", c->e->msg);
 	k->have = 1;
 	return 0;
 }
@@ -120,6 +112,26 @@ static void comfort_free(comfort *k)
 {
 	if (k->have)
 		dva_psd_free(&k->est.psd);
+}
+
+/* The index 6 a_ZP95^Wb for a design of plan candidates (NaN on failure). */
+static double comfort_of(dva_session *s, const size_t *cand, const dva_opt_abs *a, size_t n, const dva_dabs *fx,
+                         size_t nfx)
+{
+	dva_absorber ab[DVA_DPLAN_MAXABS];
+	memset(ab, 0, sizeof ab);
+	for (size_t k = 0; k < n; k++) {
+		ab[k].node = cand[a[k].cand], ab[k].m = a[k].m, ab[k].on = 1, ab[k].mode = -1;
+		dva_opt_to_kc(&a[k], &ab[k].k, &ab[k].c);
+	}
+	for (size_t k = 0; k < nfx; k++)
+		ab[n + k] = (dva_absorber){.node = cand[fx[k].cand], .m = fx[k].m, .k = fx[k].k, .c = fx[k].c, .on = 1,
+		                           .mode = -1};
+	double v;
+	dva_err e;
+	if (dva_comfort_predict(s, ab, n + nfx, &v, &e))
+		return NAN;
+	return v;
 }
 
 static int cancel_fn(void *data)
@@ -491,8 +503,13 @@ static int exec_optimize(dva_ctx *c)
 	dva_dplan *plan = NULL;
 	memset(&cf, 0, sizeof cf);
 	if (pick_abs(c, "names", idx, &n) || parse_vary(c, &vf, &vz, &vm, &vn) || objective_of(c, &obj) ||
-	    comfort_init(c, &cf, obj == DVA_OBJ_COMFORT) || candidates(c, &g, idx, n, vn, &cand, &nc))
+	    (obj == DVA_OBJ_COMFORT && comfort_init(c, &cf)) || candidates(c, &g, idx, n, vn, &cand, &nc))
 		goto out;
+	/* comfort carries the input signal through the transmissibility, whatever the response kind */
+	if (obj == DVA_OBJ_COMFORT && dva_comfort_excitation(s, &g.x, c->e)) {
+		dva_fail(c, NULL, "%s", c->e->msg);
+		goto out;
+	}
 	dva_dabs fixed[DVA_DPLAN_MAXABS];
 	size_t nfixed = 0;
 	if (add_fixed(c, idx, n, &cand, &nc, fixed, &nfixed, DVA_DPLAN_MAXABS - n))
@@ -574,6 +591,11 @@ static int exec_optimize(dva_ctx *c)
 	if (ns > 1)
 		dva_out(s, "robust (frequencies x %.4g, 1, %.4g): worst %.6g, mean %.6g\n", 1 - pct, 1 + pct, r.worst,
 		        r.mean);
+	if (s->signal && s->signal->at_output == 0) {
+		double cb = comfort_of(s, cand, NULL, 0, NULL, 0);
+		double c0 = comfort_of(s, cand, init, n, fixed, nfixed), c1 = comfort_of(s, cand, best, n, fixed, nfixed);
+		dva_out(s, "comfort 6 a_ZP95^Wb at the output: bare %.4g, before %.4g, after %.4g\n", cb, c0, c1);
+	}
 	rc = 0;
 out:
 	dva_dplan_free(plan);
@@ -688,8 +710,7 @@ static int run_sweep(dva_ctx *c, int what)
 	for (size_t q = 0; q < DVA_DPLAN_MAXABS; q++)
 		k.base.mode[q] = -1;
 	size_t idx[DVA_DPLAN_MAXABS], n = 0;
-	if (comfort_init(c, &cf, 0))
-		goto out;
+	int want_comfort = s->signal && !s->signal->at_output;
 
 	/* candidates and values */
 	if (what == 1) {
@@ -798,8 +819,7 @@ static int run_sweep(dva_ctx *c, int what)
 	const char *rt = dva_str(c, "retune", what == 1 ? "optimize" : "denhartog");
 	dva_sweep_spec sp = {.model = m, .band = band, .full = full, .npoints = npts, .setup = sweep_setup,
 	                     .setup_data = &k, .nthreads = 2, .cancel = cancel_fn, .cancel_data = s,
-	                     .progress = progress_sweep, .progress_data = s, .comfort = cf.have ? comfort_fn : NULL,
-	                     .fixed = fixed, .nfixed = nfixed,
+	                     .progress = progress_sweep, .progress_data = s, .fixed = fixed, .nfixed = nfixed,
 	                     .comfort_data = &cf};
 	if (!strcmp(rt, "optimize")) {
 		sp.retune = DVA_RETUNE_OPTIMIZE;
@@ -838,7 +858,7 @@ static int run_sweep(dva_ctx *c, int what)
 	char title[200];
 	snprintf(title, sizeof title, "sweep %s over %.6g .. %.6g Hz (bare peak %.6g), retune %s",
 	         what == 0 ? "mu" : what == 1 ? "n" : what == 2 ? "location" : "map", g.lo, g.hi, bare_peak, rt);
-	dva_table *t = dva_table_new(title, cf.have ? 7 : 6, head);
+	dva_table *t = dva_table_new(title, want_comfort ? 7 : 6, head);
 	size_t *order = malloc(npts * sizeof *order);
 	for (size_t i = 0; i < npts; i++)
 		order[i] = i;
@@ -875,12 +895,17 @@ static int run_sweep(dva_ctx *c, int what)
 		dva_table_num(t, row, 3, r->peak);
 		dva_table_num(t, row, 4, r->mean);
 		dva_table_set(t, row, 5, "%.2f", 100 * (1 - r->peak / bare_peak));
-		if (cf.have)
-			dva_table_set(t, row, 6, "%.4g", r->comfort);
+		if (want_comfort) {
+			/* the time-domain prediction of the comfort area, on the calling thread */
+			double v = comfort_of(s, cand, r->d.a, r->d.n, fixed, nfixed);
+			dva_table_set(t, row, 6, "%.4g", v);
+		}
 	}
 	free(order);
 	dva_emit_table(s, t);
 	dva_table_free(t);
+	if (want_comfort)
+		dva_out(s, "comfort 6 a_ZP95^Wb at the output, bare: %.4g\n", comfort_of(s, cand, NULL, 0, NULL, 0));
 	if (ndone < npts)
 		dva_out(s, "interrupted: %zu of %zu points done\n", ndone, npts);
 	rc = 0;
