@@ -112,9 +112,9 @@ static int read_58(fn_acc *a, uff_cur *c, int binary, const long bh[4], dva_err 
 	if (n7 < 5)
 		return uff_fail(c, e, "expected ordinate type, points, spacing, minimum and increment (record 7), found %d fields",
 		                n7);
-	fn.ord_type = (int)r7[0];
 	if (r7[0] != 2 && r7[0] != 4 && r7[0] != 5 && r7[0] != 6)
 		return uff_fail(c, e, "expected ordinate data type 2, 4 (real) or 5, 6 (complex), found %g", r7[0]);
+	fn.ord_type = (int)r7[0];
 	if (!(r7[1] >= 1) || r7[1] > 1e12 || r7[1] != floor(r7[1]))
 		return uff_fail(c, e, "expected a number of data points >= 1, found %g", r7[1]);
 	if (r7[2] != 0 && r7[2] != 1)

@@ -647,6 +647,37 @@ static void test_58b(void)
 	ok(dva_uff_load_functions(p, &fs, NULL, NULL, &e) < 0 && strstr(e.msg, "bytes"), "58b truncated: %s", e.msg);
 }
 
+/* A binary block whose bytes look like dataset delimiters: skipped by its
+ * byte count in a model file. */
+static void test_binary_skip(void)
+{
+	static char b[16384];
+	const char *payload = "\n    -1\n    15\n         9\n    -1\n";
+	size_t np = strlen(payload);
+	int h = snprintf(b, sizeof b,
+	                 "    -1\n    58b     1     2          11%12zu     0     0           0           0\n"
+	                 "x\nx\nx\nx\nx\n"
+	                 "    1         0    0         0 NONE               1   3 NONE               0   0\n"
+	                 "         2%10zu         1  0.00000E+00  1.00000E-02  0.00000E+00\n"
+	                 "        17    0    0    0 Time                 s\n"
+	                 "        12    0    0    0 Acc                  m/s^2\n"
+	                 "         0    0    0    0 NONE                 NONE\n"
+	                 "         0    0    0    0 NONE                 NONE\n",
+	                 np, np / 4);
+	memcpy(b + h, payload, np);
+	snprintf(b + h + np, sizeof b - (size_t)h - np, "\n    -1\n%s", three_modes(1.0));
+	tu_notes notes = {{0}, 0};
+	dva_load_opts o;
+	dva_load_opts_init(&o);
+	o.warn = tu_note;
+	o.progress_data = &notes;
+	dva_err e = {{0}};
+	dva_model *m = load(tu_writes("skipbin.unv", b), NULL, &o, &e);
+	ok(m && m->nm == 3 && m->nn == 4 && strstr(notes.text, "dataset 58 skipped"),
+	   "58b block with '-1' lines inside skipped by its byte count (%s)", m ? "ok" : e.msg);
+	dva_model_free(m);
+}
+
 int main(void)
 {
 	tu_mkdir();
@@ -662,6 +693,7 @@ int main(void)
 	test_progress();
 	test_58();
 	test_58b();
+	test_binary_skip();
 	tu_rmdir();
 	return done_testing();
 }
