@@ -1,0 +1,62 @@
+#!/bin/sh
+# The comfort commands end to end through the dva binary: the N_MV sine oracle
+# from a CSV file, weighting gains, bad signals (clear errors, nothing
+# changed), signal save/load, and a prediction through a model.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+n=0
+fail=0
+pass() { n=$((n + 1)); echo "ok $n - $1"; }
+flunk() { n=$((n + 1)); echo "not ok $n - $1"; fail=$((fail + 1)); }
+check() { if eval "$2"; then pass "$1"; else flunk "$1"; sed 's/^/# /' "$tmp/out"; fi; }
+run() { HOME=/nonexistent XDG_STATE_HOME= "$DVA" --no-tui -c "$1" >"$tmp/out" 2>&1; }
+# value of the row whose quantity starts with $1 (column $2)
+val() { grep "^$1" "$tmp/out" | head -1 | awk -v c="$2" -F'  +' '{print $c}'; }
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN{d=a-b; if(d<0)d=-d; exit !(a!="" && d<=t)}'; }
+
+# lateral 0.3 m/s^2 peak at 1 Hz and vertical 0.5 at 4 Hz, 5 min at 256 Hz
+awk 'BEGIN{pi=3.141592653589793; print "t,ay,az"; for(i=0;i<300*256;i++){t=i/256; printf "%.7f,%.9f,%.9f\n", t, 0.3*sin(2*pi*t), 0.5*sin(2*pi*4*t)}}' >"$tmp/sines.csv"
+run "load signal $tmp/sines.csv at output; comfort"
+check "N_MV of the sines = 2.1668 (EN 12299, REFERENCES oracle)" 'near "$(val "N_MV (mean" 2)" 2.1668 0.0001'
+check "the scale beside it" 'grep -q "^N_MV (mean of complete zones) *2.1668 *medium" "$tmp/out"'
+run "weighting wb-iso at 1,15.85"
+check "weighting wb-iso at 1 Hz: 0.38525" 'grep -q "^ *1  *0.38525 " "$tmp/out"'
+
+# bad signals
+printf 'a\n1\n2\n' >"$tmp/norate.csv"
+run "load signal $tmp/norate.csv"; st=$?
+check "no rate: an error naming the file, exit 1" '[ $st = 1 ] && grep -q "norate.csv: no sampling rate" "$tmp/out"'
+awk 'BEGIN{print "az"; for(i=0;i<2000;i++) print (i==700 ? "nan" : 0.1)}' >"$tmp/nan.csv"
+run "load signal $tmp/nan.csv rate 256"; st=$?
+check "NaN: file, line and column" '[ $st = 1 ] && grep -q "nan.csv:702:1: .nan. is not a finite number" "$tmp/out"'
+awk 'BEGIN{print "az"; for(i=0;i<3*256;i++) print 0.1}' >"$tmp/short.csv"
+run "load signal $tmp/short.csv rate 256"; st=$?
+check "shorter than one 5 s block" '[ $st = 1 ] && grep -q "too short for one 5 s rms block" "$tmp/out"'
+run "load signal $tmp/sines.csv axis z,z"; st=$?
+check "two channels on one axis" '[ $st = 1 ] && grep -q "are both axis z" "$tmp/out"'
+run "load signal $tmp/sines.csv axis z"; st=$?
+check "one axis for two channels" '[ $st = 1 ] && grep -q "1 axes for 2 channels" "$tmp/out"'
+run "load signal $tmp/sines.csv at output
+load signal $tmp/short.csv rate 256
+signal"
+check "a failed load keeps the previous signal (script stops at the error)" 'grep -q "too short" "$tmp/out" && ! grep -q "short.csv: 1 channel" "$tmp/out"'
+HOME=/nonexistent "$DVA" --no-tui -k -c "load signal $tmp/sines.csv at output; load signal $tmp/short.csv rate 256; signal" >"$tmp/out" 2>&1
+check "with --keep-going the old signal is still loaded" 'grep -q "^signal .*sines.csv: 256 Hz" "$tmp/out"'
+
+# save and load back
+run "signal synth shape band lo 1 hi 40 rms 0.2 duration 20 rate 512 seed 5; signal save $tmp/s.csv digits 9; load signal $tmp/s.csv; signal"
+check "signal save / load signal round trip keeps rate and rms" 'grep -q "s.csv: 512 Hz, 10240 samples" "$tmp/out" && near "$(grep "^ *1  *az" "$tmp/out" | awk "{print \$5}")" 0.2 0.01'
+
+# through a model: a plate, input and output inside it, with and without an absorber
+M="model plate lx 1.2 ly 0.8 thickness 8mm nx 13 ny 9 modes 12 zeta 2%; input node 15; output node 59; signal synth shape band lo 2 hi 200 rms 0.3 duration 60 rate 1024 seed 2"
+run "$M; comfort"
+check "no absorber: bare and dva columns equal, change 0" 'grep -q "^N_MV,z (mean of complete zones) *\([0-9.]*\) .* \1 .* +0.00" "$tmp/out"'
+run "$M; dva add t1 node 59 mu 0.05 mode 1 tune denhartog; comfort"
+b=$(val "N_MV,z (mean" 2); d=$(val "N_MV,z (mean" 4)
+check "an absorber on mode 1 at the output changes the index ($b -> $d)" '[ -n "$b" ] && [ -n "$d" ] && [ "$b" != "$d" ]'
+run "$M; comfort method nva"; st=$?
+check "N_VA from an input signal is refused" '[ $st = 1 ] && grep -q "N_VA needs floor, seat and backrest" "$tmp/out"'
+run "$M; comfort method cc"
+check "Cc(t) every second from 5 s to 60 s" '[ "$(grep -c "^ *[0-9]" "$tmp/out")" = 56 ]'
+echo "1..$n"
+[ $fail = 0 ]
