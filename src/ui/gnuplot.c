@@ -445,7 +445,7 @@ static int script(const dva_gp_plot *p, const char *term, const char *output, bu
 	if (quote_into(b, "set xlabel ", p->xlabel ? p->xlabel : "", "x label", e) < 0 ||
 	    quote_into(b, "set ylabel ", p->ylabel ? p->ylabel : "", "y label", e) < 0)
 		return -1;
-	buf_printf(b, "%s\n%s\n", p->logx ? "set logscale x" : "unset logscale x",
+	buf_printf(b, "%s\n%s\nset format y '%%g'\n", p->logx ? "set logscale x" : "unset logscale x",
 	           p->logy ? "set logscale y" : "unset logscale y");
 	if (p->band_hi > p->band_lo)
 		buf_printf(b, "set object 1 rectangle from %.12g, graph 0 to %.12g, graph 1 behind "
@@ -554,7 +554,15 @@ int dva_gp_draw(dva_gp *g, const dva_gp_plot *p, char **text, int *window, dva_e
 		free(tmp);
 		tmp = NULL;
 	} else if (!win && text) {
-		*text = out.p ? out.p : strdup("");
+		/* the dumb terminal starts each page with a form feed: keep text and newlines only */
+		char *o = out.p ? out.p : strdup("");
+		size_t k = 0;
+		for (size_t i = 0; o && o[i]; i++)
+			if ((unsigned char)o[i] >= 0x20 || o[i] == '\n')
+				o[k++] = o[i];
+		if (o)
+			o[k] = 0;
+		*text = o;
 		out.p = NULL;
 	}
 	if (window)

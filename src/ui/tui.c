@@ -91,6 +91,7 @@ typedef struct tui {
 	struct timespec key_t0;
 	int timing_pending;
 	int progress_shown;
+	char *curve_text;      /* gnuplot's dumb picture, shown in the curve pane until the design changes */
 } tui;
 
 static tui *T;
@@ -308,6 +309,23 @@ static void draw_curve(tui *t)
 	werase(w);
 	dva_canvas_free(t->canvas);
 	t->canvas = NULL;
+	if (t->curve_text) {
+		box_title(t, w, "gnuplot (dumb terminal)");
+		const char *p = t->curve_text;
+		for (int y = 1; y < h - 1 && *p; y++) {
+			const char *nl = strchr(p, '\n');
+			size_t k = nl ? (size_t)(nl - p) : strlen(p);
+			char *ln = strndup(p, k);
+			if (ln) {
+				put_clipped(w, y, 1, ln, wd - 2);
+				free(ln);
+			}
+			p += k;
+			if (*p == '\n')
+				p++;
+		}
+		return;
+	}
 	if (!t->pd_ok) {
 		box_title(t, w, "response");
 		wattron(w, A_DIM);
@@ -643,6 +661,8 @@ static void refresh_design(tui *t, int force)
 	if (!force && sg == t->sig)
 		return;
 	t->sig = sg;
+	free(t->curve_text);
+	t->curve_text = NULL;
 	compute_curve(t);
 	dva_ui_plot_refresh(&t->fe, t->s);
 }
@@ -721,8 +741,16 @@ static int fe_plot(dva_frontend *fe, dva_session *s, const char *how, const char
 	/* the curve pane shows the curve already; a text plot goes to the results
 	 * pane at its size, a file or a window as usual */
 	char *text = NULL;
+	int gp = how && !strcmp(how, "gnuplot");
+	if (gp && !file && t->absw)
+		getmaxyx(t->curve, h, wd); /* gnuplot's dumb picture takes the curve pane */
 	int r = dva_ui_plot_sized(fe, s, how, file, title, wd - 2, h - 2 > 8 ? h - 2 : 8, file ? NULL : &text, e);
-	if (r == 0 && text) {
+	if (r == 0 && text && gp && t->absw) {
+		free(t->curve_text);
+		t->curve_text = text;
+		text = NULL;
+		res_add(t, "gnuplot's picture is in the curve pane until the design changes", A_DIM);
+	} else if (r == 0 && text) {
 		res_add(t, text, 0);
 		snprintf(t->res_title, sizeof t->res_title, "plot");
 	}
@@ -1381,6 +1409,7 @@ int dva_tui_run(dva_session *s, const dva_run_opts *o)
 	s->interrupt = t->old_int;
 	dva_plot_data_free(&t->pd);
 	plan_drop(t);
+	free(t->curve_text);
 	dva_canvas_free(t->canvas);
 	for (size_t i = 0; i < t->nline; i++)
 		free(t->line[i]);

@@ -92,6 +92,18 @@ wait_for "dva> response accelerance" 5
 ok $? "Tab completes a choice"
 keys C-u
 
+# plot inside the workbench: text plots land in the results pane
+type_line "plot title inpane"
+wait_for "─ plot ─" 10 && wait_for "inpane" 5
+ok $? "plot draws into the results pane"
+if command -v gnuplot > /dev/null 2>&1; then
+	type_line "plot with gnuplot title gp-dumb"
+	wait_for "gnuplot (dumb terminal)" 20 && wait_for "+---------" 5
+	ok $? "plot with gnuplot without a display: the dumb picture in the curve pane"
+else
+	n=$((n + 1)); echo "ok $n # SKIP gnuplot not installed"
+fi
+
 type_line "help"
 wait_for "─ help ─" 5 || wait_for " help " 5
 ok $? "help opens in the results pane"
