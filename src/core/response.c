@@ -819,7 +819,7 @@ dva_resp_plan *dva_resp_plan_new(const dva_model *m, const dva_excitation *x, co
 	}
 	P->soff[nf] = ns;
 	free(light);
-	if (layout_init(&P->L, m, x, 0, e))
+	if (layout_init(&P->L, m, &P->x, 0, e))
 		goto fail;
 	/* The rows among the excitation points come with the first evaluation's
 	 * batch (one pass over the modal receptances instead of two). */

@@ -487,7 +487,9 @@ static void test_plan(void)
 	for (int motion = 0; motion < 2; motion++) {
 		dva_excitation x;
 		random_excitation(m, &x, motion, DVA_TRANSMISSIBILITY);
-		dva_resp_plan *p = dva_resp_plan_new(m, &x, f, 300, &e);
+		dva_excitation xp = x; /* the plan keeps its own copy: spoil this one */
+		dva_resp_plan *p = dva_resp_plan_new(m, &xp, f, 300, &e);
+		memset(&xp, 0xff, sizeof xp);
 		if (!ok(p != NULL, "plan created (%s input)", motion ? "motion" : "force"))
 			continue;
 		if (motion)
