@@ -91,6 +91,7 @@ typedef struct tui {
 	struct timespec key_t0;
 	int timing_pending;
 	int progress_shown;
+	int no_curve;          /* the layout has no room for the curve pane */
 	char *curve_text;      /* gnuplot's dumb picture, shown in the curve pane until the design changes */
 } tui;
 
@@ -398,7 +399,8 @@ static void draw_absorbers(tui *t)
 	wattroff(w, A_UNDERLINE);
 	if (t->sel >= s->na)
 		t->sel = s->na - 1;
-	size_t first = t->sel + 3 > (size_t)(h - 2) ? t->sel + 3 - (size_t)(h - 2) : 0;
+	/* rows 2 .. h-2 hold absorbers: scroll so the selected one shows */
+	size_t first = t->sel + 4 > (size_t)h ? t->sel + 4 - (size_t)h : 0;
 	for (size_t i = first; i < s->na && (int)(i - first) + 2 < h - 1; i++) {
 		const dva_absorber *a = &s->abs[i];
 		char mu[24] = "-";
@@ -548,6 +550,7 @@ static void layout(tui *t)
 		}
 	getmaxyx(stdscr, t->H, t->W);
 	int W = t->W, H = t->H;
+	t->no_curve = 0;
 	if (H < 12 || W < 40) {
 		/* too small for panes: only the status, results and command line */
 		t->status = newwin(1, W, 0, 0);
@@ -568,10 +571,15 @@ static void layout(tui *t)
 		int ah = upper / 2;
 		t->absw = newwin(ah, W - cw, top, cw);
 		t->modesw = newwin(upper - ah, W - cw, top + ah, cw);
-	} else {
+	} else if (upper >= 14) {
 		int ah = upper / 4 < 4 ? 4 : upper / 4;
 		t->curve = newwin(upper - ah, W, top, 0);
 		t->absw = newwin(ah, W, top + upper - ah, 0);
+	} else {
+		/* too low for a curve: the absorbers take the space */
+		t->curve = newwin(1, 1, 0, 0);
+		t->absw = newwin(upper, W, top, 0);
+		t->no_curve = 1;
 	}
 	t->res = newwin(res_h, W, top + upper, 0);
 	t->hint = newwin(1, W, H - 2, 0);
@@ -583,13 +591,13 @@ static void layout(tui *t)
 static void paint(tui *t)
 {
 	draw_status(t);
-	if (t->absw)
+	if (t->absw && !t->no_curve)
 		draw_curve(t);
 	draw_absorbers(t);
 	draw_modes(t);
 	draw_results(t);
 	draw_hint(t);
-	WINDOW *ws[] = { t->status, t->absw ? t->curve : NULL, t->absw, t->modesw, t->res, t->hint };
+	WINDOW *ws[] = { t->status, t->absw && !t->no_curve ? t->curve : NULL, t->absw, t->modesw, t->res, t->hint };
 	for (size_t i = 0; i < sizeof ws / sizeof *ws; i++)
 		if (ws[i])
 			wnoutrefresh(ws[i]);
@@ -742,10 +750,10 @@ static int fe_plot(dva_frontend *fe, dva_session *s, const char *how, const char
 	 * pane at its size, a file or a window as usual */
 	char *text = NULL;
 	int gp = how && !strcmp(how, "gnuplot");
-	if (gp && !file && t->absw)
+	if (gp && !file && t->absw && !t->no_curve)
 		getmaxyx(t->curve, h, wd); /* gnuplot's dumb picture takes the curve pane */
 	int r = dva_ui_plot_sized(fe, s, how, file, title, wd - 2, h - 2 > 8 ? h - 2 : 8, file ? NULL : &text, e);
-	if (r == 0 && text && gp && t->absw) {
+	if (r == 0 && text && gp && t->absw && !t->no_curve) {
 		free(t->curve_text);
 		t->curve_text = text;
 		text = NULL;
