@@ -47,6 +47,26 @@ check "with --keep-going the old signal is still loaded" 'grep -q "^signal .*sin
 run "signal synth shape band lo 1 hi 40 rms 0.2 duration 20 rate 512 seed 5; signal save $tmp/s.csv digits 9; load signal $tmp/s.csv; signal"
 check "signal save / load signal round trip keeps rate and rms" 'grep -q "s.csv: 512 Hz, 10240 samples" "$tmp/out" && near "$(grep "^ *1  *az" "$tmp/out" | awk "{print \$5}")" 0.2 0.01'
 
+# a universal file (dataset 58, time response) through the dispatcher: by
+# extension and, under another name, by its first line
+awk 'BEGIN{pi=3.141592653589793; n=256*8
+	printf "    -1\n    58\nfloor z\nNONE\nNONE\nNONE\nNONE\n"
+	printf "%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", 1, 1, 1, 0, "NONE", 7, 3, "NONE", 0, 0
+	printf "%10d%10d%10d%13.5E%13.5E%13.5E\n", 2, n, 1, 0, 1/256, 0
+	printf "%10d%5d%5d%5d %-20s %-20s\n", 17, 0, 0, 0, "Time", "s"
+	printf "%10d%5d%5d%5d %-20s %-20s\n", 12, 1, 0, 0, "Acc", "m/s^2"
+	printf "%10d%5d%5d%5d %-20s %-20s\n", 0, 0, 0, 0, "NONE", "NONE"
+	printf "%10d%5d%5d%5d %-20s %-20s\n", 0, 0, 0, 0, "NONE", "NONE"
+	for (i = 0; i < n; i++) { printf "%13.5E", 0.4*sin(2*pi*4*i/256); if (i%6==5 || i==n-1) printf "\n" }
+	printf "    -1\n"}' >"$tmp/f58.unv"
+run "load signal $tmp/f58.unv at output; signal"
+check "UFF 58 by extension: 256 Hz, 2048 samples, rms 0.4/sqrt 2" 'grep -q "256 Hz, 2048 samples" "$tmp/out" && near "$(grep "^ *1 " "$tmp/out" | awk "{print \$(NF-2)}")" 0.28284 0.0001'
+cp "$tmp/f58.unv" "$tmp/f58.data"
+run "weighting wb at 4"
+g=$(awk '$1 == 4 {print $2}' "$tmp/out")
+run "load signal $tmp/f58.data at output; comfort"
+check "UFF 58 by content; N_MV,z of the 4 Hz sine (8 s: one partial zone)" 'grep -q "partial" "$tmp/out" && near "$(val "N_MV,z (mean" 2)" "$(awk -v g="$g" "BEGIN{print 6*0.4/sqrt(2)*g}")" 0.02'
+
 # through a model: a plate, input and output inside it, with and without an absorber
 M="model plate lx 1.2 ly 0.8 thickness 8mm nx 13 ny 9 modes 12 zeta 2%; input node 15; output node 59; signal synth shape band lo 2 hi 200 rms 0.3 duration 60 rate 1024 seed 2"
 run "$M; comfort"
