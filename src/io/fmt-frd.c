@@ -14,7 +14,7 @@
 typedef struct frd_cb {
 	/* a DISP block starts: is_mode (a *FREQUENCY step), freq (Hz, from 100CL),
 	 * gm (1PGM generalised mass, NaN if none). Return <0 to fail. */
-	int (*block)(void *d, int is_mode, double freq, double gm, long line, dva_err *e);
+	int (*block)(void *d, int is_mode, double freq, double gm, double gk, long line, dva_err *e);
 	/* one node of the block: the three translations */
 	int (*value)(void *d, long node, const double *u, const dva_lines *L, dva_err *e);
 	/* a node of the 2C block */
@@ -81,7 +81,7 @@ static int parse(const char *path, const dva_load_opts *o, const frd_cb *cb, lon
 		return -1;
 	int r, rc = -1, any = 0, ended = 0;
 	int is_mode = 0;
-	double gm = NAN;
+	double gm = NAN, gk = NAN;
 	while ((r = dva_lines_next(&L, e)) == 1) {
 		if (!L.len || strspn(L.buf, " ") == L.len)
 			continue;
@@ -92,11 +92,20 @@ static int parse(const char *path, const dva_load_opts *o, const frd_cb *cb, lon
 		}
 		if (rec(L.buf, "1PSTEP")) {
 			is_mode = 0;
-			gm = NAN;
+			gm = gk = NAN;
 			continue;
 		}
 		if (rec(L.buf, "1PMODE")) {
 			is_mode = 1;
+			continue;
+		}
+		if (rec(L.buf, "1PGK")) {
+			/* the generalised stiffness: w^2 times the generalised mass, a cross-check */
+			char tmp[256], *w[4];
+			size_t col[4];
+			snprintf(tmp, sizeof tmp, "%s", L.buf + strspn(L.buf, " ") + 4);
+			if (dva_split(tmp, 0, w, col, 4) < 1 || dva_parse_field(w[0], strlen(w[0]), &gk))
+				gk = NAN;
 			continue;
 		}
 		if (rec(L.buf, "1PGM")) {
@@ -146,7 +155,7 @@ static int parse(const char *path, const dva_load_opts *o, const frd_cb *cb, lon
 					snprintf(tmp, sizeof tmp, "%s", L.buf);
 					size_t nw = dva_split(tmp, 0, w, col, 4);
 					disp = nw >= 2 && !strcmp(w[1], "DISP");
-					if (disp && cb->block && cb->block(cb->d, is_mode, freq, gm, hline, e) < 0)
+					if (disp && cb->block && cb->block(cb->d, is_mode, freq, gm, gk, hline, e) < 0)
 						goto out;
 					continue;
 				}
@@ -260,7 +269,7 @@ static int ld_node(void *d, long node, const double *x, const dva_lines *L, dva_
 	return 0;
 }
 
-static int ld_block(void *d, int is_mode, double freq, double gm, long line, dva_err *e)
+static int ld_block(void *d, int is_mode, double freq, double gm, double gk, long line, dva_err *e)
 {
 	frd_load *f = d;
 	f->in_mode = 0;
@@ -283,6 +292,12 @@ static int ld_block(void *d, int is_mode, double freq, double gm, long line, dva
 	double m = isnan(gm) ? 1.0 : gm;
 	if (!(m > 0))
 		return dva_err_set(e, "%s:%ld: generalised mass (1PGM) must be > 0, found %g", f->path, line, gm);
+	if (gk > 0) {
+		double fk = sqrt(gk / m) / (2 * M_PI);
+		if (fabs(fk - freq) > 1e-4 * fk)
+			dva_io_warn(f->o, "%s:%ld: the block's frequency %g Hz differs from sqrt(1PGK/1PGM)/(2 pi) = %g Hz; the block's value is used",
+			            f->path, line, freq, fk);
+	}
 	f->b.line = line;
 	int k = dva_mb_mode(&f->b, freq, m * f->o->mass_unit, 0, e);
 	if (k < 0)
@@ -465,8 +480,9 @@ typedef struct frd_static {
 	long nmodes;
 } frd_static;
 
-static int st_block(void *d, int is_mode, double freq, double gm, long line, dva_err *e)
+static int st_block(void *d, int is_mode, double freq, double gm, double gk, long line, dva_err *e)
 {
+	(void)gk;
 	frd_static *s = d;
 	if (is_mode) {
 		s->nmodes++;

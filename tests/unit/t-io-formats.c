@@ -348,7 +348,9 @@ static const char *DAT =
 static void test_frd(void)
 {
 	dva_err e;
-	const char *p = put("job.frd", FRD);
+	char pbuf[512];
+	snprintf(pbuf, sizeof pbuf, "%s", put("job.frd", FRD)); /* put's buffers rotate */
+	const char *p = pbuf;
 	dva_model *m = load(p, NULL, NULL, &e);
 	if (!ok(m != NULL, "frd: loads")) {
 		diag("%s", e.msg);
@@ -363,6 +365,33 @@ static void test_frd(void)
 	   "frd: dof z values, cut by columns (run-together fields, 1.00000-100, D exponent)");
 	ok(m->nodes[2].x == 1000 && m->nodes[2].z == -10, "frd: coordinates");
 	dva_model_free(m);
+
+	/* the same file with CRLF line ends and no final newline */
+	{
+		size_t n = strlen(FRD);
+		char *crlf = malloc(2 * n + 1), *q = crlf;
+		for (const char *c = FRD; *c; c++) {
+			if (*c == '\n')
+				*q++ = '\r';
+			*q++ = *c;
+		}
+		q[-2] = 0; /* drop the last CRLF */
+		m = load(put("crlf.frd", crlf), NULL, NULL, &e);
+		ok(m && m->nm == 2 && dva_model_phi(m, 1, 0) == -0.6 && m->freq[1] == 123.456 && strstr(warned, "") &&
+		       !strstr(warned, "differs"),
+		   "frd: CRLF and no final newline; 1PGK agrees with the frequency");
+		dva_model_free(m);
+		free(crlf);
+	}
+	/* 1PGK that disagrees with the 100CL frequency is reported */
+	{
+		char *bad = strdup(FRD), *k = strstr(bad, "1.234270E+05");
+		memcpy(k, "4.000000E+05", 12);
+		m = load(put("gk.frd", bad), NULL, NULL, &e);
+		ok(m && strstr(warned, "differs from sqrt(1PGK/1PGM)"), "frd: a disagreeing 1PGK is warned about");
+		dva_model_free(m);
+		free(bad);
+	}
 
 	dva_load_opts o;
 	dva_load_opts_init(&o);
