@@ -1183,6 +1183,103 @@ static int full_response(const dva_model *m, const dva_absorber *a, size_t na, c
 	return rc;
 }
 
+/* ---------- one-shot fast response, streamed over blocks of frequencies ---------- */
+
+/* The receptances of every pair of points for a block of frequencies (one
+ * dgemm each for the real and imaginary parts), used at once by the per-
+ * frequency solves: the working set stays small (no rows over the whole grid,
+ * whose first touch costs page faults). The plan keeps rows instead, for
+ * re-use across evaluations. */
+#define DVA_FREQ_BLOCK 64
+
+static int fast_response(const dva_model *m, const dva_absorber *a, size_t na, const dva_excitation *x,
+                         const double *f_hz, size_t nf, double complex *H, dva_err *e)
+{
+	layout L;
+	size_t J = m->nm;
+	double *Pm = NULL, *rs = NULL, *G = NULL, *C = NULL, *wj2 = NULL;
+	size_t *light = NULL, *smode = NULL, soff[DVA_FREQ_BLOCK + 1];
+	int rc = -1;
+	if (layout_init(&L, m, x, na, e) || layout_absorbers(&L, a, na, e))
+		goto out;
+	size_t np = L.np, npair = np * (np + 1) / 2, nb = nf < DVA_FREQ_BLOCK ? nf : DVA_FREQ_BLOCK, Jz = J ? J : 1;
+	Pm = malloc(npair * Jz * sizeof *Pm);
+	rs = malloc(npair * sizeof *rs);
+	G = malloc(2 * nb * Jz * sizeof *G);
+	C = malloc(npair * 2 * nb * sizeof *C);
+	wj2 = malloc(3 * Jz * sizeof *wj2);
+	light = malloc(Jz * sizeof *light);
+	if (!Pm || !rs || !G || !C || !wj2 || !light) {
+		dva_err_set(e, "out of memory (%zu points x %zu modes)", np, J);
+		goto out;
+	}
+	double *cj = wj2 + J, *im = cj + J;
+	size_t nlight = 0;
+	for (size_t j = 0; j < J; j++) {
+		double wj = 2 * M_PI * m->freq[j];
+		wj2[j] = wj * wj;
+		cj[j] = 2 * m->zeta[j] * wj;
+		im[j] = 1 / m->mass[j];
+		if (m->zeta[j] <= DVA_SINGULAR_TOL) /* only these can need explicit treatment */
+			light[nlight++] = j;
+	}
+	smode = malloc((nb * nlight > 0 ? nb * nlight : 1) * sizeof *smode);
+	if (!smode) {
+		dva_err_set(e, "out of memory");
+		goto out;
+	}
+	for (size_t p = 0, r = 0; p < np; p++)
+		for (size_t q = p; q < np; q++, r++) {
+			for (size_t j = 0; j < J; j++)
+				Pm[r * J + j] = L.pt[p].phi[j] * L.pt[q].phi[j];
+			rs[r] = resid_pts(m, &L.pt[p], &L.pt[q]);
+		}
+	double tol2 = DVA_SINGULAR_TOL * DVA_SINGULAR_TOL;
+	rc = 0;
+	for (size_t f0 = 0; f0 < nf && !rc; f0 += nb) {
+		size_t nc = nf - f0 < nb ? nf - f0 : nb, ns = 0;
+		for (size_t k = 0; k < nc; k++) {
+			double w = 2 * M_PI * f_hz[f0 + k], *re = G + k * J, *ie = G + (nb + k) * J;
+			modal_row(J, w, wj2, cj, im, re, ie);
+			soff[k] = ns;
+			for (size_t t = 0; t < nlight; t++) {
+				size_t j = light[t];
+				double u = wj2[j] - w * w, v = cj[j] * w;
+				if (u * u + v * v <= tol2 * wj2[j] * wj2[j]) {
+					smode[ns++] = j;
+					re[j] = ie[j] = 0;
+				}
+			}
+		}
+		soff[nc] = ns;
+		cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)npair, (int)nc, (int)J, 1.0, Pm, (int)J, G,
+		            (int)J, 0.0, C, (int)(2 * nb));
+		cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, (int)npair, (int)nc, (int)J, 1.0, Pm, (int)J,
+		            G + nb * J, (int)J, 0.0, C + nb, (int)(2 * nb));
+		for (size_t k = 0; k < nc && !rc; k++) {
+			double complex *Hf = L.Hf, uo, um;
+			for (size_t p = 0, r = 0; p < np; p++)
+				for (size_t q = p; q < np; q++, r++)
+					Hf[p * np + q] = Hf[q * np + p] = CMPLX(C[r * 2 * nb + k] + rs[r], C[r * 2 * nb + nb + k]);
+			size_t f = f0 + k;
+			double w = 2 * M_PI * f_hz[f];
+			rc = solve_freq(&L, w, f_hz[f], Hf, smode + soff[k], soff[k + 1] - soff[k], &uo, &um, e);
+			if (!rc)
+				rc = apply_kind(x, w, f_hz[f], uo, um, &H[f], e);
+		}
+	}
+out:
+	layout_free(&L);
+	free(Pm);
+	free(rs);
+	free(G);
+	free(C);
+	free(wj2);
+	free(light);
+	free(smode);
+	return rc;
+}
+
 /* ---------- public entry points ---------- */
 
 int dva_response(const dva_model *m, const dva_absorber *a, size_t na, const dva_excitation *x, dva_solver solver,
@@ -1196,12 +1293,7 @@ int dva_response(const dva_model *m, const dva_absorber *a, size_t na, const dva
 		return full_response(m, a, na, x, f_hz, nf, H, e);
 	if (nf == 1)
 		return dva_response_at(m, a, na, x, solver, f_hz[0], H, e);
-	dva_resp_plan *P = dva_resp_plan_new(m, x, f_hz, nf, e);
-	if (!P)
-		return -1;
-	int rc = dva_resp_plan_eval(P, a, na, H, e);
-	dva_resp_plan_free(P);
-	return rc;
+	return fast_response(m, a, na, x, f_hz, nf, H, e);
 }
 
 int dva_response_at(const dva_model *m, const dva_absorber *a, size_t na, const dva_excitation *x, dva_solver solver,
