@@ -109,6 +109,34 @@ static double scale10(uint64_t m, int x10)
 	return strtod(buf, NULL);
 }
 
+/* The E13.5 field of big mode-shape files, [-]d.dddddE[+-]dd followed by a
+ * blank, a sign or the end: read without loops. 0 when the field has another
+ * form (the general parser takes it). */
+static int fast_e13(const char *s, const char *e, double *v, const char **end)
+{
+	int neg = *s == '-';
+	const char *t = s + neg;
+	if (e - t < 11 || !is_digit(t[0]) || t[1] != '.' || (t[7] != 'E' && t[7] != 'e') ||
+	    (t[8] != '+' && t[8] != '-') || !is_digit(t[9]) || !is_digit(t[10]))
+		return 0;
+	if (t + 11 < e && !is_blank(t[11]) && t[11] != '+' && t[11] != '-')
+		return 0;
+	unsigned m = (unsigned)(t[0] - '0');
+	for (int k = 2; k < 7; k++) {
+		if (!is_digit(t[k]))
+			return 0;
+		m = m * 10 + (unsigned)(t[k] - '0');
+	}
+	int x = (t[9] - '0') * 10 + (t[10] - '0');
+	x = (t[8] == '-' ? -x : x) - 5;
+	if (x < -22 || x > 22)
+		return 0;
+	double a = x < 0 ? (double)m / pow10_exact[-x] : (double)m * pow10_exact[x];
+	*v = neg ? -a : a;
+	*end = t + 11;
+	return 1;
+}
+
 const char *uff_real(const char *s, const char *e, double *v, const char **why)
 {
 	while (s < e && is_blank(*s))
@@ -116,6 +144,9 @@ const char *uff_real(const char *s, const char *e, double *v, const char **why)
 	*why = "a number";
 	if (s >= e)
 		return NULL;
+	const char *fe;
+	if (fast_e13(s, e, v, &fe))
+		return fe;
 	int neg = 0;
 	if (*s == '+' || *s == '-')
 		neg = *s++ == '-';

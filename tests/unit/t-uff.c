@@ -350,6 +350,21 @@ static void test_quirks(void)
 	ok(uff_real(s, s + 3, &v, &why) && v == 0.1, "0.1 correctly rounded");
 	s = "1.2345678901234567890123E-5";
 	ok(uff_real(s, s + strlen(s), &v, &why) && v == 1.2345678901234567890123E-5, "long mantissa through strtod");
+	/* the E13.5 fast path and the general path against strtod, bit for bit */
+	int same = 1;
+	unsigned long long st = 12345;
+	for (int k = 0; k < 20000 && same; k++) {
+		st = st * 6364136223846793005ull + 1442695040888963407ull;
+		double x = (double)(st >> 11) / 9007199254740992.0 - 0.5;
+		x *= pow(10, (int)(st % 61) - 30);
+		char fb[64];
+		snprintf(fb, sizeof fb, k & 1 ? "%13.5E" : "%25.16E", x);
+		double want = strtod(fb, NULL), got = NAN;
+		same = uff_real(fb, fb + strlen(fb), &got, &why) && memcmp(&got, &want, sizeof got) == 0;
+		if (!same)
+			diag("%s: got %.17g want %.17g", fb, got, want);
+	}
+	ok(same, "20000 E13.5 and E25.16 fields equal strtod bit for bit");
 	s = "NaN";
 	ok(!uff_real(s, s + 3, &v, &why), "NaN is not a number");
 	s = "1.0E+999";
