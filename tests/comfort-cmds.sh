@@ -67,6 +67,12 @@ g=$(awk '$1 == 4 {print $2}' "$tmp/out")
 run "load signal $tmp/f58.data at output; comfort"
 check "UFF 58 by content; N_MV,z of the 4 Hz sine (8 s: one partial zone)" 'grep -q "partial" "$tmp/out" && near "$(val "N_MV,z (mean" 2)" "$(awk -v g="$g" "BEGIN{print 6*0.4/sqrt(2)*g}")" 0.02'
 
+run "signal synth shape band lo 1 hi 20 rms 0.1 duration 10 seed 4; signal; save session $tmp/ss.dva"
+r1=$(grep "^ *1  *az" "$tmp/out" | awk '{print $5}')
+run "source $tmp/ss.dva; signal"
+r2=$(grep "^ *1  *az" "$tmp/out" | awk '{print $5}')
+check "save session replays the signal command ($r1, $r2)" '[ -n "$r1" ] && [ "$r1" = "$r2" ] && grep -q "^signal synth shape band" "$tmp/ss.dva"'
+
 # through a model: a plate, input and output inside it, with and without an absorber
 M="model plate lx 1.2 ly 0.8 thickness 8mm nx 13 ny 9 modes 12 zeta 2%; input node 15; output node 59; signal synth shape band lo 2 hi 200 rms 0.3 duration 60 rate 1024 seed 2"
 run "$M; comfort"

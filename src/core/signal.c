@@ -55,7 +55,7 @@ dva_signal *dva_signal_copy(const dva_signal *s, dva_err *e)
 	double *d = c->data;
 	*c = *s;
 	c->data = d;
-	c->refs = 0;
+	c->refs = 0; /* cmd is copied: a copy was made by the same command */
 	memcpy(d, s->data, s->n * s->naxes * sizeof(double));
 	return c;
 }

@@ -18,6 +18,7 @@ typedef struct dva_signal {
 	int at_output;                /* 0: measured at the input nodes, 1: at the output */
 	char source[512];
 	int refs;                     /* owners in the session layer; the core ignores it */
+	char cmd[1024];               /* the command that made it, for save session ("" when unknown) */
 } dva_signal;
 
 dva_signal *dva_signal_new(size_t n, size_t naxes, double rate, dva_err *e);

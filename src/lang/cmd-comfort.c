@@ -43,6 +43,15 @@ static int check_signal(dva_ctx *c, const dva_signal *g, const char *key)
 	return 0;
 }
 
+/* The command that made the signal, replayed by save session. */
+static void keep_cmd(dva_ctx *c, dva_signal *g)
+{
+	const char *t = c->cl->text;
+	g->cmd[0] = 0;
+	if (t && strlen(t) < sizeof g->cmd)
+		snprintf(g->cmd, sizeof g->cmd, "%s", t);
+}
+
 static void signal_summary(dva_session *s, const char *verb)
 {
 	const dva_signal *g = s->signal;
@@ -90,6 +99,7 @@ static int exec_load_signal(dva_ctx *c)
 		dva_signal_free(g);
 		return -1;
 	}
+	keep_cmd(c, g);
 	dva_session_set_signal(c->s, g);
 	signal_summary(c->s, "signal");
 	return 0;
@@ -228,6 +238,7 @@ static int exec_signal_synth(dva_ctx *c)
 		dva_signal_free(g);
 		return -1;
 	}
+	keep_cmd(c, g);
 	dva_session_set_signal(c->s, g);
 	signal_summary(c->s, "signal");
 	return 0;

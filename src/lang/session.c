@@ -636,6 +636,8 @@ char *dva_session_script(const dva_session *s)
 	static const char *fmts[] = {"text", "csv", "markdown"};
 	sb_printf(&b, "set format %s\n", fmts[s->format]);
 	sb_printf(&b, "set solver %s\n", s->solver == DVA_SOLVER_FULL ? "full" : "fast");
+	if (s->signal && s->signal->cmd[0])
+		sb_printf(&b, "%s\n", s->signal->cmd);
 	if (s->model)
 		for (size_t i = 0; i < s->na; i++) {
 			const dva_absorber *a = &s->abs[i];
