@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "../core/rules.h"
+#include "../core/tuning.h"
 #include "cmdutil.h"
 
 static const char *rule_choices = "denhartog|hinf|h2|base|stability";
@@ -17,17 +18,15 @@ static const char *rule_choices = "denhartog|hinf|h2|base|stability";
  * sees most strongly (largest phi_j(i)^2 / M_j). */
 static long default_mode(const dva_model *m, size_t node, double f_hz)
 {
+	if (!(f_hz > 0))
+		return dva_tune_pick_mode(m, node);
 	long best = -1;
-	double bestv = 0;
 	for (size_t j = 0; j < m->nm; j++) {
 		double p = dva_model_phi(m, node, j), pm = dva_model_phimax(m, j);
-		if (!(pm > 0) || fabs(p) < 1e-6 * pm)
+		if (!(pm > 0) || fabs(p) <= DVA_NODE_LINE_TOL * pm)
 			continue;
-		double v = f_hz > 0 ? -fabs(log(m->freq[j] / f_hz)) : p * p / m->mass[j];
-		if (best < 0 || v > bestv) {
+		if (best < 0 || fabs(log(m->freq[j] / f_hz)) < fabs(log(m->freq[best] / f_hz)))
 			best = (long)j;
-			bestv = v;
-		}
 	}
 	return best;
 }
@@ -35,20 +34,11 @@ static long default_mode(const dva_model *m, size_t node, double f_hz)
 /* Sets a's frequency and damping by a rule for mode j at its node. */
 static int tune_rule(dva_ctx *c, dva_absorber *a, const char *rule_word, long j, const char *key)
 {
-	const dva_model *m = c->s->model;
 	dva_rule r;
 	if (dva_rule_parse(rule_word, &r) != 0)
 		return dva_fail(c, key, "unknown tuning rule '%s' (%s)", rule_word, rule_choices);
-	double p = dva_model_phi(m, a->node, (size_t)j), pm = dva_model_phimax(m, (size_t)j);
-	if (!(fabs(p) > 1e-6 * pm))
-		return dva_fail(c, key, "node %ld is on a node line of mode %ld: nothing to tune to",
-		                m->nodes[a->node].label, j + 1);
-	double ms = m->mass[j] / (p * p);
-	double mu = a->m / ms, f, z;
-	if (dva_rule_params(r, mu, m->zeta[j], &f, &z, c->e))
+	if (dva_tune(c->s->model, a, r, j, -1, c->e))
 		return dva_fail(c, key, "%s", c->e->msg);
-	dva_absorber_set_tuning(a, f * m->freq[j], z);
-	a->mode = j;
 	return 0;
 }
 
