@@ -125,8 +125,9 @@ dva_model *dva_pch_load(const char *path, const char *path2, const dva_load_opts
 					dva_lerr(e, &L, 14, "expected '$EIGENVALUE = number'");
 					goto out;
 				}
-				if (keyval(L.buf, "MODE", &mode) || mode != floor(mode)) {
-					dva_lerr(e, &L, 0, "expected 'MODE = n' on the $EIGENVALUE line");
+				/* a mode number is a positive integer that fits a long (fuzzing found 4e40) */
+				if (keyval(L.buf, "MODE", &mode) || mode != floor(mode) || mode < 0 || mode > 1e15) {
+					dva_lerr(e, &L, 0, "expected 'MODE = n' (a whole number) on the $EIGENVALUE line");
 					goto out;
 				}
 				if (!(lam > 0)) {

@@ -49,8 +49,14 @@ static int fill_opts(dva_ctx *c, dva_load_opts *o, long **nodes)
 		*nodes = malloc(nv->nlist * sizeof **nodes);
 		if (!*nodes)
 			return dva_fail(c, NULL, "out of memory");
-		for (size_t k = 0; k < nv->nlist; k++)
+		for (size_t k = 0; k < nv->nlist; k++) {
+			if (!(fabs(nv->list[k]) < 1e15)) {
+				free(*nodes);
+				*nodes = NULL;
+				return dva_fail(c, "nodes", "node label %g is out of range", nv->list[k]);
+			}
 			(*nodes)[k] = (long)nv->list[k];
+		}
 		o->nodes = *nodes;
 		o->nnodes = nv->nlist;
 	}
@@ -72,9 +78,9 @@ static int exec_load_model(dva_ctx *c)
 	if (mv && mv->present && mv->nlist) {
 		double lo = mv->list[0], hi = mv->list[0];
 		for (size_t k = 0; k < mv->nlist; k++) {
-			if (mv->list[k] < 1 || mv->list[k] != floor(mv->list[k])) {
+			if (mv->list[k] < 1 || mv->list[k] > 1e9 || mv->list[k] != floor(mv->list[k])) {
 				free(nodes);
-				return dva_fail(c, "modes", "mode numbers start at 1 (got %g)", mv->list[k]);
+				return dva_fail(c, "modes", "mode numbers are whole numbers from 1 (got %g)", mv->list[k]);
 			}
 			lo = fmin(lo, mv->list[k]);
 			hi = fmax(hi, mv->list[k]);
