@@ -53,6 +53,16 @@ ok $? "the curve changed after the nudge"
 grep -q "dva set tmd freq" "$XDG_STATE_HOME/dva/session.dva"
 ok $? "the nudge is journaled as a dva set command"
 
+# the cursor readout: the bare value under the cursor is the 1-DOF receptance
+# 1 / (k sqrt((1 - r^2)^2 + (2 zeta r)^2)) at the frequency it shows
+keys "<"; keys "<"; keys "<"
+wait_for "bare " 5
+read_f=$(screen | sed -n 's/.* f \([0-9.e+-]*\) Hz   bare \([0-9.e+-]*\) .*/\1 \2/p' | head -1)
+awk -v fb="$read_f" 'BEGIN { split(fb, a, " "); f = a[1]; got = a[2]; k = 100 * (2 * 3.14159265358979 * 10)^2
+	r = f / 10; want = 1 / (k * sqrt((1 - r * r)^2 + (2 * 0.02 * r)^2))
+	exit !(f > 5 && f < 15 && got > 0 && got / want > 0.99 && got / want < 1.01) }'
+ok $? "the cursor reads the bare receptance at its frequency ($read_f)"
+
 # keys typed on a non-empty line are text, not nudges
 $TM send-keys -t "t$sess" -l "echo a]b"
 keys Enter
