@@ -149,6 +149,12 @@ static void run(job *j, nlopt_algorithm alg, double pw, double *x, const double 
 	nlopt_set_ftol_rel(o, 1e-10);
 	if (alg == NLOPT_GN_CRS2_LM)
 		nlopt_set_population(o, (unsigned)(10 * (j->nv + 1)));
+	/* an explicit first step, a tenth of each range: NLopt's default, taken
+	 * from x, can leave BOBYQA too little room when x sits on a bound */
+	double dx[3 * DVA_DPLAN_MAXABS];
+	for (size_t v = 0; v < j->nv; v++)
+		dx[v] = 0.1 * (hi[v] - lo[v]);
+	nlopt_set_initial_step(o, dx);
 	double f;
 	nlopt_result rc = nlopt_optimize(o, x, &f);
 	if (rc < 0 && rc != NLOPT_FORCED_STOP && rc != NLOPT_ROUNDOFF_LIMITED)
@@ -327,7 +333,8 @@ int dva_optimize(const dva_opt_spec *s, dva_opt_abs *out, dva_opt_result *r, dva
 	if (s->progress)
 		s->progress(s->progress_data, 1.0, j.best_val);
 	free(j.H), free(x);
-	if (j.failed && !stopped)
+	/* a stage that NLopt refused leaves the best design of the others */
+	if (j.failed && !stopped && j.nevals <= 2)
 		return dva_err_set(e, "optimize: NLopt failed");
 	return 0;
 }
