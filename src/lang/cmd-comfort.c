@@ -632,6 +632,9 @@ static int exec_comfort(dva_ctx *c)
 			dva_out(s, "note: through the model only the vertical floor axis is known; 5 s rms blocks, 95th "
 			           "percentile per 5 min zone; impulse response %zu samples (%.3g s)\n",
 			        id.m, (double)id.m / g->rate);
+		if (!rc && two && g->naxes > 1)
+			dva_out(s, "note: %zu of the signal's %zu channels are not along the model's axis %c and were not used\n",
+			        g->naxes - 1, g->naxes, s->model->dof);
 		if (!rc && !strcmp(method, "sperling"))
 			dva_out(s, "note: the spectral form sums the FFT lines of the whole record (0.5 .. 40 Hz) and depends "
 			           "on the frequency resolution; the filter form does not\n");
