@@ -5,8 +5,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "../io/io.h"
+#include "../io/uff.h"
 #include "cmdutil.h"
 
 typedef struct frf_data {
@@ -38,7 +40,10 @@ static int exec_frf(dva_ctx *c)
 		return dva_fail(c, NULL, "%s", c->e->msg);
 	frf_data d = {f, bare, dv, nf};
 	const char *path = dva_str(c, "file", "");
-	int rc = dva_write_atomic(path, write_frf, &d, c->e);
+	size_t n = strlen(path);
+	int unv = (n > 4 && (!strcasecmp(path + n - 4, ".unv") || !strcasecmp(path + n - 4, ".uff")));
+	int rc = unv ? dva_uff_write_frf(path, f, bare, dv, nf, dva_kind_name(c->s->kind), c->e)
+	             : dva_write_atomic(path, write_frf, &d, c->e);
 	free(f);
 	free(bare);
 	free(dv);
@@ -55,10 +60,12 @@ static const dva_argspec file_args[] = {
 
 const dva_cmd_entry cmd_export_frf_entry = {
 	.name = "export frf",
-	.summary = "write the bare and coupled responses as CSV",
-	.help = "Columns: freq_hz,bare_re,bare_im,bare_abs,dva_re,dva_im,dva_abs - the response of\n"
-	        "the structure without absorbers and with the active ones, in the current response\n"
-	        "kind, SI units, over the current grid.",
+	.summary = "write the bare and coupled responses (CSV, or UFF dataset 58)",
+	.help = "FILE.csv: columns freq_hz,bare_re,bare_im,bare_abs,dva_re,dva_im,dva_abs - the\n"
+	        "response of the structure without absorbers and with the active ones, in the current\n"
+	        "response kind, SI units, over the current grid.\n"
+	        "FILE.unv or FILE.uff: two universal-file datasets 58 (complex, double precision),\n"
+	        "bare and with absorbers, for test software to overlay on measured FRFs.",
 	.args = file_args,
 	.exec = exec_frf,
 	.flags = CMD_NOJOURNAL,
