@@ -144,6 +144,8 @@ static int resid_header(csvm *c, dva_lines *L, char **w, size_t *col, size_t nw,
 	c->nres = nw - 1;
 	if (!c->nres)
 		return dva_lerr(e, L, 1, "the residual header lists no node labels");
+	if (c->nres > DVA_MAX_RESID)
+		return dva_lerr(e, L, 1, "the residual header lists %zu nodes (at most %d)", c->nres, DVA_MAX_RESID);
 	c->rlab = malloc(c->nres * sizeof *c->rlab);
 	c->rrowlab = malloc(c->nres * sizeof *c->rrowlab);
 	c->rmat = malloc(c->nres * c->nres * sizeof *c->rmat);

@@ -328,6 +328,11 @@ dva_model *dva_dvm_load(const char *path, const char *path2, const dva_load_opts
 						dva_lerr(e, &d.L, col[0] + 1, "'residual N' needs the matrix order N");
 						goto out;
 					}
+					if ((size_t)d.resid_n > d.b.nn || d.resid_n > DVA_MAX_RESID) {
+						dva_lerr(e, &d.L, col[1] + 1, "residual order %ld: at most the %zu nodes (and %d)", d.resid_n,
+						         d.b.nn, DVA_MAX_RESID);
+						goto out;
+					}
 					size_t n = (size_t)d.resid_n;
 					d.rlab = calloc(n ? n : 1, sizeof *d.rlab);
 					d.rmat = calloc(n ? n * n : 1, sizeof *d.rmat);

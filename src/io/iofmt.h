@@ -85,6 +85,10 @@ int dva_parse_long(const char *s, size_t n, long *v);
  * the number of words (at most max). The line is modified in place. */
 size_t dva_split(char *line, int comma, char **w, size_t *col, size_t max);
 
+/* Residual flexibility is for a few points (attachment, input, output): the
+ * matrix order is capped so a bad count cannot ask for gigabytes. */
+#define DVA_MAX_RESID 2048
+
 /* ---- model builder ---- */
 typedef struct dva_mb {
 	const dva_load_opts *o;

@@ -120,6 +120,10 @@ static int read_csv_flex(const char *path, const dva_load_opts *o, long **lab, s
 				goto out;
 			}
 			nl = nw - 1;
+			if (nl > DVA_MAX_RESID) {
+				dva_lerr(e, &L, 1, "the matrix header lists %zu nodes (at most %d)", nl, DVA_MAX_RESID);
+				goto out;
+			}
 			l = malloc(nl * sizeof *l);
 			g = malloc(nl * nl * sizeof *g);
 			if (!l || !g) {
