@@ -133,6 +133,8 @@ const dva_cmd_entry cmd_source_entry = {
 	.help = "Runs the commands of FILE.dva. The whole script is one command: if any of its\n"
 	        "commands fails, nothing it did is kept.",
 	.args = source_args,
+	/* the journal gets the commands the script ran, not the source line */
+	.flags = CMD_NOJOURNAL,
 	.exec = exec_source,
 };
 

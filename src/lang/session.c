@@ -55,6 +55,7 @@ void dva_session_free(dva_session *s)
 	free(s->abs);
 	free_curves(s->curves, s->ncurves);
 	dva_table_free(s->last_table);
+	free(s->jbuf);
 	free(s);
 }
 
@@ -365,9 +366,14 @@ void dva_session_rollback(dva_session *s, dva_snapshot *snap)
 	volatile sig_atomic_t *intr = s->interrupt;
 	int depth = s->depth, allow = s->allow_shell;
 	dva_table *last = s->last_table;
+	char *jbuf = s->jbuf;
+	size_t jcap = s->jcap;
 	snapshot_drop(s);
 	*s = *c;
 	s->last_table = last;
+	/* commands journaled inside the failed one are dropped */
+	s->jbuf = jbuf;
+	s->jcap = jcap;
 	s->fe = fe;
 	s->interrupt = intr;
 	s->depth = depth;
@@ -402,6 +408,42 @@ static double now(void)
 	struct timespec ts;
 	clock_gettime(CLOCK_MONOTONIC, &ts);
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The journal records what changed the session. A command inside `source`
+ * waits in jbuf until the outermost command commits, so that a rolled-back
+ * script leaves nothing in the journal and an interrupted one leaves exactly
+ * the commands that ran (not the source line, which would replay it all). */
+static void journal(dva_session *s, const dva_run_opts *o, const dva_cmdline *cl,
+                    const dva_cmd_entry *cmd)
+{
+	if (!(cmd->flags & CMD_NOJOURNAL)) {
+		size_t n = strlen(cl->text);
+		if (s->jlen + n + 2 > s->jcap) {
+			size_t nc = (s->jcap + n + 2) * 2;
+			char *b = realloc(s->jbuf, nc);
+			if (!b)
+				return;
+			s->jbuf = b;
+			s->jcap = nc;
+		}
+		memcpy(s->jbuf + s->jlen, cl->text, n);
+		s->jlen += n;
+		s->jbuf[s->jlen++] = '\n';
+		s->jbuf[s->jlen] = 0;
+	}
+	if (s->depth > 0 || !s->jlen)
+		return;
+	if (o && o->journal) {
+		char *p = s->jbuf;
+		while (p < s->jbuf + s->jlen) {
+			char *nl = strchr(p, '\n');
+			*nl = 0;
+			o->journal(o->journal_data, p);
+			p = nl + 1;
+		}
+	}
+	s->jlen = 0;
 }
 
 /* Runs one command line. Returns 0, -1 (failed) or 2 (quit). */
@@ -447,8 +489,7 @@ static int run_one(dva_session *s, const dva_cmdline *cl, const dva_run_opts *o)
 	}
 	dva_session_commit(s, &snap);
 	dva_args_free(&args);
-	if (o && o->journal && !(cmd->flags & CMD_NOJOURNAL) && s->depth == 0)
-		o->journal(o->journal_data, cl->text);
+	journal(s, o, cl, cmd);
 	if (s->fe && s->fe->changed && (cmd->flags & CMD_DESIGN))
 		s->fe->changed(s->fe, s);
 	if (s->timer)
@@ -460,12 +501,18 @@ static int run_one(dva_session *s, const dva_cmdline *cl, const dva_run_opts *o)
 
 int dva_run_text(dva_session *s, const char *text, const char *file, const dva_run_opts *o)
 {
+	return dva_run_text_at(s, text, file, 1, o);
+}
+
+int dva_run_text_at(dva_session *s, const char *text, const char *file, int first_line,
+                    const dva_run_opts *o)
+{
 	dva_script sc;
 	dva_err e;
 	int line = 0, col = 0;
-	if (dva_lex(text, file, 1, &sc, &e, &line, &col)) {
+	if (dva_lex(text, file, first_line, &sc, &e, &line, &col)) {
 		/* show the caret under the lexical error too */
-		dva_script tmp = {.src = (char *)text, .first_line = 1};
+		dva_script tmp = {.src = (char *)text, .first_line = first_line};
 		dva_cmdline cl = {.file = file, .script = &tmp};
 		/* e.msg already carries FILE:LINE:COL: ; report adds it again */
 		char pre[600];
@@ -495,9 +542,62 @@ int dva_run_text(dva_session *s, const char *text, const char *file, const dva_r
 	return failed;
 }
 
+/* Standard input runs as it arrives: a line (with its continuations) at a
+ * time, so that a pipe can drive dva interactively. */
+static int run_stream(dva_session *s, FILE *f, const char *file, const dva_run_opts *o)
+{
+	char *line = NULL, *cmd = NULL;
+	size_t cap = 0, len = 0;
+	int lineno = 0, first = 1, failed = 0;
+	ssize_t n;
+	while ((n = getline(&line, &cap, f)) >= 0) {
+		lineno++;
+		if (memchr(line, 0, (size_t)n)) {
+			char msg[256];
+			snprintf(msg, sizeof msg, "%s:%d: not text (holds a NUL byte)", file, lineno);
+			if (s->fe && s->fe->error)
+				s->fe->error(s->fe, msg);
+			failed = 1;
+			break;
+		}
+		char *nc = realloc(cmd, len + (size_t)n + 1);
+		if (!nc)
+			break;
+		cmd = nc;
+		if (!len)
+			first = lineno;
+		memcpy(cmd + len, line, (size_t)n + 1);
+		len += (size_t)n;
+		/* a trailing backslash continues the command on the next line */
+		size_t k = len;
+		while (k && (cmd[k - 1] == '\n' || cmd[k - 1] == '\r' || cmd[k - 1] == ' ' || cmd[k - 1] == '\t'))
+			k--;
+		if (k && cmd[k - 1] == '\\')
+			continue;
+		int rc = dva_run_text_at(s, cmd, file, first, o);
+		len = 0;
+		if (rc == 2)
+			break;
+		if (rc) {
+			failed = 1;
+			if (!o || !o->keep_going)
+				break;
+		}
+	}
+	if (len && !failed) {
+		int rc = dva_run_text_at(s, cmd, file, first, o);
+		failed = rc == 1;
+	}
+	free(line);
+	free(cmd);
+	return failed;
+}
+
 int dva_run_file(dva_session *s, const char *path, const dva_run_opts *o)
 {
-	FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
+	if (strcmp(path, "-") == 0)
+		return run_stream(s, stdin, "<stdin>", o);
+	FILE *f = fopen(path, "rb");
 	if (!f) {
 		char msg[1024];
 		snprintf(msg, sizeof msg, "%s: cannot open", path);
@@ -521,8 +621,7 @@ int dva_run_file(dva_session *s, const char *path, const dva_run_opts *o)
 			cap *= 2;
 		}
 	}
-	if (f != stdin)
-		fclose(f);
+	fclose(f);
 	if (!buf) {
 		if (s->fe && s->fe->error)
 			s->fe->error(s->fe, "out of memory");
@@ -537,7 +636,7 @@ int dva_run_file(dva_session *s, const char *path, const dva_run_opts *o)
 		free(buf);
 		return 1;
 	}
-	int rc = dva_run_text(s, buf, strcmp(path, "-") == 0 ? "<stdin>" : path, o);
+	int rc = dva_run_text(s, buf, path, o);
 	free(buf);
 	return rc;
 }

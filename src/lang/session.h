@@ -94,6 +94,11 @@ struct dva_session {
 	/* the last table printed (export table); output history, outside transactions */
 	dva_table *last_table;
 
+	/* commands run inside `source`, waiting for the outermost command to
+	 * commit before they reach the journal (outside transactions but for jlen) */
+	char *jbuf;
+	size_t jlen, jcap;
+
 	/* runner state */
 	int depth;                    /* nesting of `source` */
 	int quit;                     /* set by `quit` */
@@ -163,7 +168,11 @@ typedef struct dva_run_opts {
  * line and a caret. Returns 0 if all went well, 1 if a command failed, 2 when
  * `quit` was given (and stops there). */
 int dva_run_text(dva_session *s, const char *text, const char *file, const dva_run_opts *o);
-/* Runs a file. */
+/* The same with the text's first line numbered first_line (a stream read
+ * line by line). */
+int dva_run_text_at(dva_session *s, const char *text, const char *file, int first_line,
+                    const dva_run_opts *o);
+/* Runs a file ("-": standard input, run command by command as lines arrive). */
 int dva_run_file(dva_session *s, const char *path, const dva_run_opts *o);
 
 /* Runs a script from inside a command (source): nested, no journal. The
