@@ -4,11 +4,15 @@
 # NAME.out, and its exit status the number in NAME.status when there is one
 # (0 otherwise); NAME.args holds extra options. Set DVA_BLESS=1 to rewrite the .out files from the current
 # output (then read the diff before committing).
-dir="$DVA_SRCDIR/tests/scripts"
+src="$DVA_SRCDIR/tests/scripts"
 n=0
 fail=0
 tmp=$(mktemp)
-trap 'rm -f "$tmp"' EXIT
+# the scripts run in a copy of their folder: the source tree stays untouched
+dir=$(mktemp -d)
+trap 'rm -rf "$tmp" "$dir"' EXIT
+cp -R "$src"/. "$dir"/
+chmod -R u+w "$dir"
 for f in "$dir"/*.dva; do
 	[ -e "$f" ] || continue
 	name=$(basename "$f" .dva)
@@ -20,8 +24,9 @@ for f in "$dir"/*.dva; do
 	(cd "$dir" && HOME=/nonexistent XDG_STATE_HOME= "$DVA" --no-tui $args "$name.dva" >"$tmp" 2>&1)
 	got=$?
 	if [ -n "$DVA_BLESS" ]; then
+		cp "$tmp" "$src/$name.out"
 		cp "$tmp" "$dir/$name.out"
-		[ "$got" = 0 ] && rm -f "$dir/$name.status" || echo "$got" >"$dir/$name.status"
+		[ "$got" = 0 ] && rm -f "$src/$name.status" "$dir/$name.status" || { echo "$got" >"$src/$name.status"; echo "$got" >"$dir/$name.status"; }
 		want=$got
 	fi
 	if [ "$got" = "$want" ] && cmp -s "$tmp" "$dir/$name.out"; then
