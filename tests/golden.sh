@@ -8,11 +8,15 @@ src="$DVA_SRCDIR/tests/scripts"
 n=0
 fail=0
 tmp=$(mktemp)
-# the scripts run in a copy of their folder: the source tree stays untouched
-dir=$(mktemp -d)
-trap 'rm -rf "$tmp" "$dir"' EXIT
+# the scripts run in a copy of their folder, so that the source tree stays
+# untouched; ../../share still reaches the bundled models and signals
+base=$(mktemp -d)
+trap 'rm -rf "$tmp" "$base"' EXIT
+dir="$base/tests/scripts"
+mkdir -p "$dir"
 cp -R "$src"/. "$dir"/
 chmod -R u+w "$dir"
+ln -s "$DVA_SRCDIR/share" "$base/share"
 for f in "$dir"/*.dva; do
 	[ -e "$f" ] || continue
 	name=$(basename "$f" .dva)
