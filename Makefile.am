@@ -46,6 +46,14 @@ include src/core/design.am
 include src/core/comfort.am
 include tests/tests.am
 
+# Folders in EXTRA_DIST may hold what a build in the source tree left there:
+# test logs and built fuzzers do not belong in the tarball.
+dist-hook:
+	find $(distdir)/tests $(distdir)/share -name '*.log' -o -name '*.trs' | xargs rm -f
+	rm -f $(distdir)/tests/fuzz/fuzz-lang $(distdir)/tests/fuzz/fuzz-csv $(distdir)/tests/fuzz/fuzz-dvm \
+	  $(distdir)/tests/fuzz/fuzz-frd $(distdir)/tests/fuzz/fuzz-pch $(distdir)/tests/fuzz/fuzz-resid \
+	  $(distdir)/tests/fuzz/fuzz-uff $(distdir)/tests/fuzz/fuzz-uff58 $(distdir)/tests/fuzz/fuzz-dvam
+
 # share/ (example models, scripts, signals, documents) goes to pkgdatadir as it is.
 install-data-local:
 	$(MKDIR_P) $(DESTDIR)$(pkgdatadir)
