@@ -4,6 +4,7 @@
  * a 4-lane multiply-rotate hash of the payload's 64-bit words: it catches
  * truncation and corruption, it is not cryptographic. */
 #include "uff-int.h"
+#include "iofmt.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -439,7 +440,7 @@ dva_model *dva_dvam_load(const char *path, const char *path2, const dva_load_opt
 		}
 	}
 	if (o->nodes)
-		uff_note(o, "%s: node subsets are not applied to a .dvam model", path);
+		dva_io_warn(o, "%s: node subsets are not applied to a .dvam model", path);
 	return m;
 }
 

@@ -36,6 +36,5 @@ int uff_end(uff_cur *c, const char *ds, dva_err *e);
  * order, number format, ASCII line count and byte count. */
 int uff_header(uff_cur *c, long *num, int *binary, long bh[4], dva_err *e);
 int uff_skip_binary(uff_cur *c, long num, const long bh[4], dva_err *e);
-void uff_note(const dva_load_opts *o, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 #endif

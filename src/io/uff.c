@@ -5,6 +5,7 @@
  * file read cleanly, so an error leaves nothing half-loaded. */
 #include "uff.h"
 #include "uff-int.h"
+#include "iofmt.h"
 
 #include <complex.h>
 #include <errno.h>
@@ -197,17 +198,6 @@ int uff_skip_binary(uff_cur *c, long num, const long bh[4], dva_err *e)
 
 /* ---- notes ---- */
 
-void uff_note(const dva_load_opts *o, const char *fmt, ...)
-{
-	if (!o || !o->warn)
-		return;
-	char msg[DVA_ERRLEN];
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(msg, sizeof msg, fmt, ap);
-	va_end(ap);
-	o->warn(o->progress_data, msg);
-}
 
 /* ---- the model being built ---- */
 
@@ -583,7 +573,7 @@ static int keep_mode(acc *a, const uff_cur *c, const mode_head *h, size_t n, dou
 		}
 		double wn = cabs(lam), wd = cimag(lam);
 		if (!(wn > 0) || !(wd > 0)) {
-			uff_note(a->o, "%s:%ld: complex mode with eigenvalue %g%+gi is not an oscillating mode: skipped",
+			dva_io_warn(a->o, "%s:%ld: complex mode with eigenvalue %g%+gi is not an oscillating mode: skipped",
 			         c->name, h->line, creal(h->lambda), cimag(h->lambda));
 			return 0;
 		}
@@ -591,7 +581,7 @@ static int keep_mode(acc *a, const uff_cur *c, const mode_head *h, size_t n, dou
 		m.f = wn / (2 * M_PI);
 		m.zeta = -creal(lam) / wn;
 		if (m.zeta < 0) {
-			uff_note(a->o, "%s:%ld: complex mode with a positive real part of the eigenvalue (unstable): damping taken as 0",
+			dva_io_warn(a->o, "%s:%ld: complex mode with a positive real part of the eigenvalue (unstable): damping taken as 0",
 			         c->name, h->line);
 			m.zeta = 0;
 		}
@@ -602,12 +592,12 @@ static int keep_mode(acc *a, const uff_cur *c, const mode_head *h, size_t n, dou
 			m.mass = creal(M);
 			if (m.mass < 0) {
 				/* a modal A of the opposite sign convention */
-				uff_note(a->o, "%s:%ld: complex mode: modal A gives a negative modal mass (%g): its magnitude is used",
+				dva_io_warn(a->o, "%s:%ld: complex mode: modal A gives a negative modal mass (%g): its magnitude is used",
 				         c->name, h->line, m.mass);
 				m.mass = -m.mass;
 			}
 			if (fabs(cimag(M)) > 0.1 * fabs(creal(M)))
-				uff_note(a->o, "%s:%ld: complex mode far from a normal mode (modal mass %g%+gi): real part kept",
+				dva_io_warn(a->o, "%s:%ld: complex mode far from a normal mode (modal mass %g%+gi): real part kept",
 				         c->name, h->line, creal(M), cimag(M));
 		}
 		double cr = cos(theta), sr = sin(theta);
@@ -621,7 +611,7 @@ static int keep_mode(acc *a, const uff_cur *c, const mode_head *h, size_t n, dou
 			res_im += y * y;
 		}
 		if (res_im > 0.01 * res_re && res_re > 0)
-			uff_note(a->o, "%s:%ld: complex mode shape not close to real (%.0f%% of it imaginary after rotation)",
+			dva_io_warn(a->o, "%s:%ld: complex mode shape not close to real (%.0f%% of it imaginary after rotation)",
 			         c->name, h->line, 100 * sqrt(res_im / (res_re + res_im)));
 	} else {
 		if (h->cplx_data) {
@@ -633,7 +623,7 @@ static int keep_mode(acc *a, const uff_cur *c, const mode_head *h, size_t n, dou
 				im2 += a->tmp[2 * i + 1] * a->tmp[2 * i + 1];
 				a->tmp[i] = a->tmp[2 * i];
 			}
-			uff_note(a->o, "%s:%ld: normal mode with complex values: real part used (%.0f%% of the shape was imaginary)",
+			dva_io_warn(a->o, "%s:%ld: normal mode with complex values: real part used (%.0f%% of the shape was imaginary)",
 			         c->name, h->line, re2 + im2 > 0 ? 100 * sqrt(im2 / (re2 + im2)) : 0.0);
 		}
 		m.f = h->f;
@@ -648,7 +638,7 @@ static int keep_mode(acc *a, const uff_cur *c, const mode_head *h, size_t n, dou
 		/* hysteretic damping as the viscous ratio with the same loss at resonance */
 		m.zeta = h->visc + h->hyst / 2;
 		if (!(m.f > 0)) {
-			uff_note(a->o, "%s:%ld: mode with frequency %g Hz (rigid body) skipped", c->name, h->line, m.f);
+			dva_io_warn(a->o, "%s:%ld: mode with frequency %g Hz (rigid body) skipped", c->name, h->line, m.f);
 			return 0;
 		}
 	}
@@ -721,7 +711,7 @@ static int values_per_node(const uff_cur *c, long ch, long nvaldc, mode_head *h,
 
 static int skip_rest(acc *a, uff_cur *c, const char *why, long line)
 {
-	uff_note(a->o, "%s:%ld: %s: skipped", c->name, line, why);
+	dva_io_warn(a->o, "%s:%ld: %s: skipped", c->name, line, why);
 	return uff_skip_dataset(c) < 0 ? -1 : 0;
 }
 
@@ -997,7 +987,7 @@ static dva_model *assemble(acc *a, const char *name, const char *name2, dva_err 
 	/* the node set: the node datasets, or the labels of the first mode */
 	int coords = a->nn > 0;
 	if (!coords) {
-		uff_note(o, "%s: no node coordinates (datasets 15, 2411): nodes placed at the origin", both);
+		dva_io_warn(o, "%s: no node coordinates (datasets 15, 2411): nodes placed at the origin", both);
 		for (size_t i = 0; i < a->modes[0].n; i++) {
 			if (uff_grow((void **)&a->nodes, &a->capn, a->nn + 1, sizeof *a->nodes, e))
 				return NULL;
@@ -1022,7 +1012,7 @@ static dva_model *assemble(acc *a, const char *name, const char *name2, dva_err 
 		t[nt++] = t[i];
 	}
 	if (dup)
-		uff_note(o, "%s: %zu node labels defined twice: first definitions kept", both, dup);
+		dva_io_warn(o, "%s: %zu node labels defined twice: first definitions kept", both, dup);
 	/* keep: which nodes go into the model (subset; shape values in every mode) */
 	unsigned char *keep = calloc(a->nn, 1);
 	unsigned *cnt = calloc(a->nn, sizeof *cnt);
@@ -1106,7 +1096,7 @@ static dva_model *assemble(acc *a, const char *name, const char *name2, dva_err 
 			dva_err_set(e, "%s: %zu nodes of the subset have no shape values in some modes", both, missing);
 			goto fail;
 		}
-		uff_note(o, "%s: %zu nodes have no shape values in some modes: left out", both, missing);
+		dva_io_warn(o, "%s: %zu nodes have no shape values in some modes: left out", both, missing);
 	}
 	if (nk == 0) {
 		dva_err_set(e, "%s: no node has shape values in every mode", both);
@@ -1150,7 +1140,7 @@ static dva_model *assemble(acc *a, const char *name, const char *name2, dva_err 
 	m->dof = o->dof ? o->dof : 'z';
 	m->mass_assumed = assumed;
 	if (assumed)
-		uff_note(o, "%s: modal masses missing or zero: shapes taken as mass-normalised (M = 1)", both);
+		dva_io_warn(o, "%s: modal masses missing or zero: shapes taken as mass-normalised (M = 1)", both);
 	snprintf(m->source, sizeof m->source, "%s%s%s", name, name2 ? " " : "", name2 ? name2 : "");
 	if (dva_model_finish(m, e)) {
 		dva_err_prefix(e, "%s", both);
@@ -1209,7 +1199,7 @@ void dva_mesh_free(dva_mesh *m)
 static void note_skipped(acc *a, const char *name)
 {
 	for (int i = 0; i < a->nskip; i++)
-		uff_note(a->o, "%s: dataset %ld skipped (%ld time%s: not part of a model)", name, a->skip_num[i],
+		dva_io_warn(a->o, "%s: dataset %ld skipped (%ld time%s: not part of a model)", name, a->skip_num[i],
 		         a->skip_cnt[i], a->skip_cnt[i] == 1 ? "" : "s");
 	a->nskip = 0;
 }
