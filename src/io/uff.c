@@ -196,8 +196,6 @@ int uff_skip_binary(uff_cur *c, long num, const long bh[4], dva_err *e)
 	return uff_end(c, ds, e);
 }
 
-/* ---- notes ---- */
-
 
 /* ---- the model being built ---- */
 
