@@ -65,3 +65,4 @@ uninstall-local:
 bench: src/dva $(DVA_BENCHES)
 	$(SHELL) $(top_srcdir)/scripts/bench
 .PHONY: bench fuzz
+ARFLAGS = cr

@@ -9,8 +9,6 @@ AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Wno-portability color-tests para
 AM_SILENT_RULES([yes])
 AC_PROG_CC
 AC_PROG_RANLIB
-AR_FLAGS=cr
-AC_SUBST([AR_FLAGS])
 AM_PROG_AR
 PKG_PROG_PKG_CONFIG
 
