@@ -94,23 +94,21 @@ static int one_point(shared *sh, size_t i, double complex *H, dva_err *e)
 	return 0;
 }
 
-static void *worker(void *arg)
+/* Takes points until none is left; the calling thread (report set) also
+ * reports progress between its points, the helper threads do not. */
+static void work(shared *sh, int report)
 {
-	shared *sh = arg;
 	const dva_sweep_spec *s = sh->s;
 	size_t nf = dva_dplan_nf(s->band);
 	double complex *H = malloc(nf * sizeof *H);
 	dva_err e;
-	if (!H) {
-		pthread_mutex_lock(&sh->lock);
-		sh->failed = 1;
-		dva_err_set(&sh->err, "out of memory");
-		pthread_mutex_unlock(&sh->lock);
-		return NULL;
-	}
 	for (;;) {
 		pthread_mutex_lock(&sh->lock);
-		if (sh->failed || sh->stopped || sh->next >= s->npoints) {
+		if (!H || sh->failed || sh->stopped || sh->next >= s->npoints) {
+			if (!H && !sh->failed) {
+				sh->failed = 1;
+				dva_err_set(&sh->err, "out of memory");
+			}
 			pthread_mutex_unlock(&sh->lock);
 			break;
 		}
@@ -129,46 +127,17 @@ static void *worker(void *arg)
 			sh->err = e;
 		}
 		sh->finished++;
-		pthread_mutex_unlock(&sh->lock);
-	}
-	free(H);
-	return NULL;
-}
-
-/* The calling thread works too and reports progress between its points. */
-static void *main_worker(shared *sh)
-{
-	const dva_sweep_spec *s = sh->s;
-	size_t nf = dva_dplan_nf(s->band);
-	double complex *H = malloc(nf * sizeof *H);
-	dva_err e;
-	for (;;) {
-		pthread_mutex_lock(&sh->lock);
-		if (!H || sh->failed || sh->stopped || sh->next >= s->npoints) {
-			if (!H && !sh->failed)
-				sh->failed = 1, dva_err_set(&sh->err, "out of memory");
-			pthread_mutex_unlock(&sh->lock);
-			break;
-		}
-		size_t i = sh->next++;
-		pthread_mutex_unlock(&sh->lock);
-		if (s->cancel && s->cancel(s->cancel_data)) {
-			pthread_mutex_lock(&sh->lock);
-			sh->stopped = 1;
-			pthread_mutex_unlock(&sh->lock);
-			break;
-		}
-		int rc = one_point(sh, i, H, &e);
-		pthread_mutex_lock(&sh->lock);
-		if (rc && !sh->failed)
-			sh->failed = 1, sh->err = e;
-		sh->finished++;
 		double frac = (double)sh->finished / (double)s->npoints;
 		pthread_mutex_unlock(&sh->lock);
-		if (s->progress)
+		if (report && s->progress)
 			s->progress(s->progress_data, frac);
 	}
 	free(H);
+}
+
+static void *worker(void *arg)
+{
+	work(arg, 0);
 	return NULL;
 }
 
@@ -186,7 +155,7 @@ int dva_sweep_run(const dva_sweep_spec *s, dva_sweep_row *rows, dva_err *e)
 	for (unsigned t = 1; t < nt && t < 64; t++)
 		if (pthread_create(&th[started], NULL, worker, &sh) == 0)
 			started++;
-	main_worker(&sh);
+	work(&sh, 1);
 	for (unsigned t = 0; t < started; t++)
 		pthread_join(th[t], NULL);
 	pthread_mutex_destroy(&sh.lock);
