@@ -7,89 +7,12 @@
 #include <string.h>
 #include <strings.h>
 
-#include <stdarg.h>
 #include <stdio.h>
 
+#include "iofmt.h"
 #include "signal-io.h"
 
 #define MAXCOL 64
-
-/* A line reader that counts lines (its own, so signal files need nothing
- * from the model readers). */
-typedef struct lines {
-	FILE *f;
-	const char *path;
-	char *buf;
-	size_t cap;
-	long line;
-} lines;
-
-static int lines_open(lines *L, const char *path, dva_err *e)
-{
-	memset(L, 0, sizeof *L);
-	L->path = path;
-	L->f = fopen(path, "rb");
-	if (!L->f)
-		return dva_err_set(e, "%s: cannot open", path);
-	return 0;
-}
-
-/* 1: a line in L->buf without its end, 0: end of file, -1: error. */
-static int lines_next(lines *L, dva_err *e)
-{
-	size_t len = 0;
-	int c;
-	while ((c = getc(L->f)) != EOF && c != '\n') {
-		if (c == 0)
-			return dva_err_set(e, "%s:%ld: NUL byte: not a text file", L->path, L->line + 1);
-		if (len + 2 > L->cap) {
-			size_t nc = L->cap ? 2 * L->cap : 256;
-			char *p = realloc(L->buf, nc);
-			if (!p)
-				return dva_err_set(e, "%s: out of memory", L->path);
-			L->buf = p;
-			L->cap = nc;
-		}
-		L->buf[len++] = (char)c;
-	}
-	if (ferror(L->f))
-		return dva_err_set(e, "%s: read error", L->path);
-	if (c == EOF && len == 0)
-		return 0;
-	if (!L->buf) {
-		L->buf = malloc(1);
-		if (!L->buf)
-			return dva_err_set(e, "%s: out of memory", L->path);
-		L->cap = 1;
-	}
-	if (len && L->buf[len - 1] == '\r')
-		len--;
-	L->buf[len] = 0;
-	L->line++;
-	return 1;
-}
-
-static void lines_close(lines *L)
-{
-	if (L->f)
-		fclose(L->f);
-	free(L->buf);
-	L->f = NULL;
-	L->buf = NULL;
-}
-
-static int lerr(dva_err *e, const lines *L, size_t col, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
-static int lerr(dva_err *e, const lines *L, size_t col, const char *fmt, ...)
-{
-	char msg[DVA_ERRLEN];
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(msg, sizeof msg, fmt, ap);
-	va_end(ap);
-	if (col)
-		return dva_err_set(e, "%s:%ld:%zu: %s", L->path, L->line, col, msg);
-	return dva_err_set(e, "%s:%ld: %s", L->path, L->line, msg);
-}
 
 /* One finite number filling the whole field. */
 static int num_field(const char *s, double *v)
@@ -250,8 +173,8 @@ static int comment_rate(const char *line, double *rate)
 
 dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_err *e)
 {
-	lines L;
-	if (lines_open(&L, path, e))
+	dva_lines L;
+	if (dva_lines_open(&L, path, NULL, e))
 		return NULL;
 	col c[MAXCOL];
 	memset(c, 0, sizeof c);
@@ -263,7 +186,7 @@ dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_
 	dva_signal *s = NULL;
 	char *w[MAXCOL + 1];
 	size_t at[MAXCOL + 1];
-	while ((rc = lines_next(&L, e)) == 1) {
+	while ((rc = dva_lines_next(&L, e)) == 1) {
 		char *ln = L.buf;
 		while (*ln == ' ' || *ln == '\t')
 			ln++;
@@ -271,7 +194,7 @@ dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_
 			double r;
 			if (comment_rate(ln, &r)) {
 				if (!(r > 0) || !isfinite(r)) {
-					lerr(e, &L, 0, "rate %g Hz is not a positive number", r);
+					dva_lerr(e, &L, 0, "rate %g Hz is not a positive number", r);
 					goto fail;
 				}
 				file_rate = r;
@@ -301,7 +224,7 @@ dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_
 		}
 		size_t nf = fields(ln, sep, w, at);
 		if (nf > MAXCOL) {
-			lerr(e, &L, 0, "more than %d columns", MAXCOL);
+			dva_lerr(e, &L, 0, "more than %d columns", MAXCOL);
 			goto fail;
 		}
 		size_t off = (size_t)(ln - L.buf);
@@ -322,7 +245,7 @@ dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_
 				for (size_t i = 0; i < nf; i++) {
 					char unit[32];
 					if (name_unit(w[i], c[i].name, sizeof c[i].name, &c[i].scale, unit, sizeof unit)) {
-						lerr(e, &L, off + at[i] + 1, "unknown unit '%s' (m/s^2, mm/s^2, cm/s^2, g; s for time)", unit);
+						dva_lerr(e, &L, off + at[i] + 1, "unknown unit '%s' (m/s^2, mm/s^2, cm/s^2, g; s for time)", unit);
 						goto fail;
 					}
 					if (!c[i].name[0])
@@ -332,7 +255,7 @@ dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_
 			}
 		}
 		if (nf != ncol) {
-			lerr(e, &L, 0, "%zu fields where the %s has %zu", nf, have_head ? "header" : "first row", ncol);
+			dva_lerr(e, &L, 0, "%zu fields where the %s has %zu", nf, have_head ? "header" : "first row", ncol);
 			goto fail;
 		}
 		if (nrow == cap) {
@@ -349,7 +272,7 @@ dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_
 		for (size_t i = 0; i < ncol; i++) {
 			double v;
 			if (num_field(w[i], &v)) {
-				lerr(e, &L, off + at[i] + 1, "'%s' is not a finite number", w[i]);
+				dva_lerr(e, &L, off + at[i] + 1, "'%s' is not a finite number", w[i]);
 				goto fail;
 			}
 			c[i].v[nrow] = v * c[i].scale;
@@ -456,12 +379,12 @@ dva_signal *dva_csv_load_signal(const char *path, const dva_signal_opts *o, dva_
 	snprintf(s->source, sizeof s->source, "%s", path);
 	for (size_t i = 0; i < ncol; i++)
 		free(c[i].v);
-	lines_close(&L);
+	dva_lines_close(&L);
 	return s;
 fail:
 	for (size_t i = 0; i < MAXCOL; i++)
 		free(c[i].v);
-	lines_close(&L);
+	dva_lines_close(&L);
 	return NULL;
 }
 
