@@ -584,7 +584,7 @@ const dva_cmd_entry cmd_optimize_entry = {
             "outside the band and where.\n"
             "Example: optimize all band 30 40 objective peak vary freq,zeta,node total-mu 0.04",
     .args = optimize_args,
-    .flags = CMD_DESIGN | CMD_LONG,
+    .flags = CMD_DESIGN | CMD_LONG | CMD_LINES,
     .exec = exec_optimize,
 };
 /* ---------- limit ---------- */
@@ -663,6 +663,6 @@ const dva_cmd_entry cmd_limit_entry = {
             "breaks one never beats one that keeps them, and when none is found the least-bad\n"
             "one is returned and said so. dva list shows each absorber's use of them.",
     .args = limit_args,
-    .flags = CMD_DESIGN,
+    .flags = CMD_DESIGN | CMD_LINES,
     .exec = exec_limit,
 };

@@ -60,8 +60,8 @@ static int frf_pick(dva_ctx *c, size_t node, double *fr, double *zs, double *me)
 		return dva_fail(c, "node", "H_%ld,%ld: %s", lab, lab, c->e->msg);
 	dva_out(c->s,
 	        "note: the peak of H_%ld,%ld at %.6g Hz stands for the mode: effective mass %.4g "
-	        "kg, damping %.3g (half-power), an estimate\n",
-	        lab, lab, *fr, *me, *zs);
+	        "kg, damping %.3g (half-power), an estimate%s\n",
+	        lab, lab, *fr, *me, *zs, m->frf->nf_meas ? " (on the interpolated lines)" : "");
 	return 0;
 }
 

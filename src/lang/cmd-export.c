@@ -86,7 +86,7 @@ const dva_cmd_entry cmd_export_frf_entry = {
             "prediction back as a measured FRF.",
     .args = file_args,
     .exec = exec_frf,
-    .flags = CMD_NOJOURNAL,
+    .flags = CMD_NOJOURNAL | CMD_LINES,
 };
 
 static int write_table(FILE *out, const void *data, dva_err *e)
@@ -211,7 +211,7 @@ const dva_cmd_entry cmd_export_dvas_entry = {
             "Example: export dvas absorbers.bdf",
     .args = dvas_args,
     .exec = exec_dvas,
-    .flags = CMD_NOJOURNAL,
+    .flags = CMD_NOJOURNAL | CMD_LINES,
 };
 
 static int exec_modes(dva_ctx *c)
@@ -244,7 +244,7 @@ const dva_cmd_entry cmd_export_table_entry = {
     .help = "Writes the table the last command printed (peaks, a sweep, ...) as CSV.",
     .args = file_args,
     .exec = exec_table,
-    .flags = CMD_NOJOURNAL,
+    .flags = CMD_NOJOURNAL | CMD_LINES,
 };
 
 static int exec_map(dva_ctx *c)

@@ -238,6 +238,6 @@ const dva_cmd_entry cmd_plot_entry = {
             "the cells no value fills (the outline, openings, trace lines between\n"
             "measured points) and says when the values cover them all.",
     .args = plot_args,
-    .flags = CMD_NOJOURNAL,
+    .flags = CMD_NOJOURNAL | CMD_LINES,
     .exec = plot_exec,
 };

@@ -40,7 +40,8 @@ static dva_eval_fn refiner(const dva_session *s)
 static void note_lines(dva_ctx *c, int prominent)
 {
 	if (c->s->model && c->s->model->frf)
-		dva_out(c->s, "note: peaks on the measured lines (no refinement between them)%s\n",
+		dva_out(c->s, "note: peaks on the %s lines (no refinement between them)%s\n",
+		        c->s->model->frf->nf_meas ? "interpolated" : "measured",
 		        prominent ? ", each standing 5 % above the higher of its two bases (noise "
 		                    "makes no peak)"
 		                  : "");
@@ -204,7 +205,7 @@ const dva_cmd_entry cmd_solve_entry = {
             "change outside the band: |H| with absorbers against the bare structure's largest\n"
             "|H| within a third octave of each grid frequency outside the band, and where.",
     .args = solve_args,
-    .flags = CMD_NOJOURNAL,
+    .flags = CMD_NOJOURNAL | CMD_LINES,
     .exec = exec_solve,
 };
 
@@ -277,7 +278,7 @@ const dva_cmd_entry cmd_peaks_entry = {
             "(the resonance it came from); reduction_pct = 100 (1 - abs / bare_abs). Then the\n"
             "worst change outside the band, as solve shows it.",
     .args = solve_args,
-    .flags = CMD_NOJOURNAL,
+    .flags = CMD_NOJOURNAL | CMD_LINES,
     .exec = exec_peaks,
 };
 
@@ -361,6 +362,6 @@ const dva_cmd_entry cmd_sweep_speed_entry = {
             "Example: input node 57,449,91,483 motion speed 97.2 positions 0,2.5,17.5,20;\n"
             "         sweep speed 40:100:10",
     .args = sweep_speed_args,
-    .flags = CMD_NOJOURNAL | CMD_LONG,
+    .flags = CMD_NOJOURNAL | CMD_LONG | CMD_LINES,
     .exec = exec_sweep_speed,
 };

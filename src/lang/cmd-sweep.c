@@ -986,7 +986,7 @@ const dva_cmd_entry cmd_sweep_mu_entry = {
             "shared in proportion to their masses; mu is relative to the first absorber's mode\n"
             "(m = mu M_j with max |phi_j| = 1).\n" SWEEP_HELP_TAIL,
     .args = sweep_mu_args,
-    .flags = CMD_NOJOURNAL | CMD_LONG,
+    .flags = CMD_NOJOURNAL | CMD_LONG | CMD_LINES,
     .exec = exec_sweep_mu,
 };
 const dva_cmd_entry cmd_sweep_n_entry = {
@@ -996,7 +996,7 @@ const dva_cmd_entry cmd_sweep_n_entry = {
             "total-mu MU (default 0.05) or total-mass KG equally; retune optimize by "
             "default.\n" SWEEP_HELP_TAIL,
     .args = sweep_n_args,
-    .flags = CMD_NOJOURNAL | CMD_LONG,
+    .flags = CMD_NOJOURNAL | CMD_LONG | CMD_LINES,
     .exec = exec_sweep_n,
 };
 const dva_cmd_entry cmd_sweep_location_entry = {
@@ -1006,7 +1006,7 @@ const dva_cmd_entry cmd_sweep_location_entry = {
             "points of the straight line; t = 0 .. 1), or nodes LIST. for NAME (default the\n"
             "first active absorber) keeps its mass and mode.\n" SWEEP_HELP_TAIL,
     .args = sweep_loc_args,
-    .flags = CMD_NOJOURNAL | CMD_LONG,
+    .flags = CMD_NOJOURNAL | CMD_LONG | CMD_LINES,
     .exec = exec_sweep_location,
 };
 const dva_cmd_entry cmd_sweep_map_entry = {
@@ -1015,6 +1015,6 @@ const dva_cmd_entry cmd_sweep_map_entry = {
     .help = "The absorber (for NAME) placed at every node (or nodes LIST) and re-tuned there;\n"
             "the table lists the best top K (default 20) places first.\n" SWEEP_HELP_TAIL,
     .args = sweep_map_args,
-    .flags = CMD_NOJOURNAL | CMD_LONG,
+    .flags = CMD_NOJOURNAL | CMD_LONG | CMD_LINES,
     .exec = exec_sweep_map,
 };

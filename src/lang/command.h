@@ -80,6 +80,7 @@ enum {
 	CMD_LONG = 1u << 2,      /* may run long: progress and Ctrl-C */
 	CMD_UNSAFE = 1u << 3,    /* touches the shell: only with --allow-shell */
 	CMD_HISTORY = 1u << 4,   /* undo, redo: moves through the history, is no step of it */
+	CMD_LINES = 1u << 5, /* computes on the model's lines: said when they are interpolated */
 };
 
 struct dva_cmd_entry {

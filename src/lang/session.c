@@ -289,6 +289,29 @@ int dva_need_modes(dva_ctx *c, const char *key, const char *what)
 	return 0;
 }
 
+size_t dva_frf_lines_note(const dva_session *s, char *buf, size_t n)
+{
+	const dva_frf *r = s->model ? s->model->frf : NULL;
+	if (n)
+		buf[0] = 0;
+	if (!r || !r->nf_meas)
+		return 0;
+	const dva_model *m = s->model;
+	return (size_t)snprintf(
+	    buf, n,
+	    "on %zu lines interpolated between the %zu measured ones (%.6g .. %.6g Hz; a cubic "
+	    "in H or 1/H): estimated error up to %.3g %% of |H| (H_%ld,%ld at %.6g Hz)",
+	    r->nf, r->nf_meas, r->meas_lo, r->meas_hi, 100 * r->ierr, m->nodes[r->ierr_a].label,
+	    m->nodes[r->ierr_b].label, r->ierr_f);
+}
+
+void dva_note_frf_lines(dva_session *s)
+{
+	char buf[400];
+	if (dva_frf_lines_note(s, buf, sizeof buf))
+		dva_out(s, "note: %s\n", buf);
+}
+
 long dva_session_find_abs(const dva_session *s, const char *name)
 {
 	for (size_t i = 0; i < s->na; i++)
@@ -725,6 +748,8 @@ static dva_run_result run_checked(dva_session *s, const dva_cmdline *cl, const d
 		report(s, cl, t->line, t->col, e.msg[0] ? e.msg : "failed");
 		return DVA_RUN_FAILED;
 	}
+	if (cmd->flags & CMD_LINES)
+		dva_note_frf_lines(s);
 	/* a time curve set (Cc) was computed for the design as it was */
 	if (cmd->flags & CMD_DESIGN)
 		dva_session_drop_time_curves(s);

@@ -193,6 +193,12 @@ dva_session *dva_session_new(dva_frontend *fe);
 void dva_session_free(dva_session *s);
 
 /* Output helpers (through the frontend). */
+/* On an FRF model whose lines are interpolated (load frf ... interpolate):
+ * what the lines are and the estimated error, for a note or a file's header
+ * (the length written; 0 and "" otherwise). dva_note_frf_lines prints it as
+ * a note (after every command flagged CMD_LINES). */
+size_t dva_frf_lines_note(const dva_session *s, char *buf, size_t n);
+void dva_note_frf_lines(dva_session *s);
 void dva_out(dva_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void dva_warn(dva_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void dva_emit_table(dva_session *s, const dva_table *t);
