@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "optimize.h"
+#include "robust.h"
 
 typedef struct job {
 	const dva_opt_spec *s;
@@ -34,10 +35,18 @@ static double eval_design(job *j, double pw, double *worst, double *mean, double
 		d[k] = dva_tuning_absorber(&j->cur[k]);
 	for (size_t k = 0; k < s->nfixed; k++)
 		d[s->n + k] = s->fixed[k];
-	size_t ns = dva_plan_ns(s->plan);
+	size_t ns = s->scen ? s->nscen : dva_plan_ns(s->plan);
 	double wv = -INFINITY, wex = -INFINITY, sum = 0, sumex = 0;
 	for (size_t sc = 0; sc < ns; sc++) {
-		if (dva_plan_response(s->plan, sc, d, s->n + s->nfixed, j->H))
+		int fail;
+		if (s->scen) {
+			dva_absorber dd[DVA_PLAN_MAXABS];
+			dva_scenario_apply(&s->scen[sc], s->rob, d, s->n + s->nfixed, dd);
+			fail = dva_plan_response(s->plan, s->scen[sc].variant, dd, s->n + s->nfixed,
+			                         j->H);
+		} else
+			fail = dva_plan_response(s->plan, sc, d, s->n + s->nfixed, j->H);
+		if (fail)
 			return HUGE_VAL;
 		double v, vex;
 		if (s->obj == DVA_OBJ_COMFORT) {

@@ -41,6 +41,12 @@ typedef struct dva_opt_spec {
 	dva_ext_objective ext; /* for DVA_OBJ_COMFORT */
 	void *ext_data;
 	int robust_mean; /* over the plan's scenarios: 0 the worst case, 1 the mean */
+	/* states in service (robust.h; NULL: each plan scenario with the absorbers
+	 * as designed): the objective is taken over these, each absorber (the
+	 * optimised ones, then the fixed) detuned as the scenario says */
+	const struct dva_robust *rob;
+	const struct dva_scenario *scen;
+	size_t nscen;
 	/* constraints (NULL: none), handled feasibility first: a design that
 	 * breaks them never replaces one that keeps them; among designs that
 	 * break them the smaller violation wins, so when none keeps them the

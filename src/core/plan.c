@@ -166,6 +166,12 @@ static int plan_frf(dva_plan *p, const dva_model *m, const point *pts, dva_err *
 	return 0;
 }
 
+/* Scenario sc's factor on mode j's modal mass (plan.h: mass_scale). */
+static double mass_scale(const dva_plan_spec *s, size_t sc, size_t j)
+{
+	return s->scale && s->mass_scale ? s->mass_scale[sc * s->model->nm + j] : 1.0;
+}
+
 dva_plan *dva_plan_new(const dva_plan_spec *s, dva_err *e)
 {
 	const dva_model *m = s->model;
@@ -250,7 +256,8 @@ dva_plan *dva_plan_new(const dva_plan_spec *s, dva_err *e)
 		for (size_t sc = 0; sc < (s->scale ? s->ns : 1); sc++)
 			for (size_t j = 0; j < J; j++)
 				if (m->zeta[j] == 0 &&
-				    fabs(p->f[i] - m->freq[j] * (s->scale ? s->scale[sc] : 1.0)) <=
+				    fabs(p->f[i] - m->freq[j] * (s->scale ? s->scale[sc] : 1.0) /
+				                       sqrt(mass_scale(s, sc, j))) <=
 				        1e-9 * p->f[i])
 					p->w[i] = 2 * M_PI * s->f_hz[i] * (1 + 1e-7);
 	}
@@ -269,17 +276,24 @@ dva_plan *dva_plan_new(const dva_plan_spec *s, dva_err *e)
 			dva_err_set(e, "design plan: frequency scale %g is not positive", fs);
 			goto fail;
 		}
+		for (size_t j = 0; j < J; j++)
+			if (!(mass_scale(s, sc, j) > 0) || !isfinite(mass_scale(s, sc, j))) {
+				dva_err_set(e, "design plan: modal mass factor %g is not positive",
+				            mass_scale(s, sc, j));
+				goto fail;
+			}
 		for (size_t i = 0; i < nf; i++)
 			for (size_t j = 0; j < J; j++) {
-				double wj = 2 * M_PI * m->freq[j] * fs, w = p->w[i];
+				double ms = mass_scale(s, sc, j),
+				       wj = 2 * M_PI * m->freq[j] * fs / sqrt(ms), w = p->w[i];
 				p->d[(sc * nf + i) * J + j] =
-				    1.0 / (m->mass[j] *
+				    1.0 / (m->mass[j] * ms *
 				           (wj * wj - w * w + 2.0 * I * m->zeta[j] * wj * w));
 			}
 	}
 
 	if (m->frf) {
-		if (ns != 1 || (s->scale && s->scale[0] != 1)) {
+		if (ns != 1 || (s->scale && s->scale[0] != 1) || s->mass_scale) {
 			dva_err_set(e, "mistuned copies of the structure (robust) need modes: an "
 			               "FRF model is the structure as measured");
 			goto fail;

@@ -32,6 +32,10 @@ typedef struct dva_plan_spec {
 	const double
 	    *scale; /* factors applied to every modal frequency, one per scenario; NULL: {1} */
 	size_t ns;
+	/* ns * nm factors on the modal masses, stiffnesses unchanged (added mass:
+	 * mode j of scenario s then has M_j mass_scale[s nm + j] and frequency
+	 * f_j scale[s] / sqrt(mass_scale[s nm + j])); NULL: none. Needs scale. */
+	const double *mass_scale;
 	int full_pairs; /* 1: precompute every candidate pair, 0: decide by size, -1: never */
 } dva_plan_spec;
 

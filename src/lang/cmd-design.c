@@ -325,6 +325,69 @@ static void report_outside_free(dva_ctx *c, const dva_dgrid *g)
 	free(f), free(H0), free(H);
 }
 
+/* robust worst | mean (the session's tolerances) | PCT (every modal frequency
+ * x 1-PCT, 1, 1+PCT) */
+static int robust_mode(dva_ctx *c, int *mode, double *pct)
+{
+	const dva_argval *v = dva_arg(c, "robust");
+	*mode = 0, *pct = 0;
+	if (!v || !v->present)
+		return 0;
+	const char *w = v->tok[0]->text;
+	if (v->tok[0]->kind == TOK_WORD && (!strcmp(w, "worst") || !strcmp(w, "mean"))) {
+		*mode = !strcmp(w, "worst") ? 2 : 3;
+		return 0;
+	}
+	double x;
+	char unit[16];
+	if (dva_parse_number(w, &x, unit, sizeof unit) == 0 && (!unit[0] || !strcmp(unit, "%")) &&
+	    x > 0 && x <= 0.5) {
+		*mode = 1, *pct = x;
+		return 0;
+	}
+	return dva_fail(c, "robust",
+	                "robust expects worst or mean (over the tolerances of the robust command) "
+	                "or PCT (0 < PCT <= 50%%: every modal frequency scaled), not '%s'",
+	                w);
+}
+
+/* After optimize ... robust worst|mean: the design at nominal and in service. */
+static void report_robust(dva_ctx *c, const dva_plan *plan, const dva_design_rob *rob,
+                          const dva_tuning *best, size_t n, const dva_absorber *fixed,
+                          size_t nfixed, dva_objective obj, dva_design_comfort *cf)
+{
+	dva_session *s = c->s;
+	dva_absorber d[DVA_PLAN_MAXABS];
+	const char *names[DVA_PLAN_MAXABS];
+	size_t idx[DVA_PLAN_MAXABS], m;
+	dva_design_pick(c, "names", idx, &m);
+	for (size_t k = 0; k < n; k++)
+		d[k] = dva_tuning_absorber(&best[k]), names[k] = s->abs[idx[k]].name;
+	for (size_t k = 0; k < nfixed; k++)
+		d[n + k] = fixed[k], names[n + k] = fixed[k].name;
+	double *v = malloc(rob->ns * sizeof *v);
+	if (!v || dva_robust_values(plan, &s->rob, rob->sc, rob->ns, d, n + nfixed, obj,
+	                            cf->have ? comfort_fn : NULL, cf, v, c->e)) {
+		free(v);
+		return;
+	}
+	size_t wi = 0;
+	double sum = 0;
+	for (size_t i = 0; i < rob->ns; i++) {
+		sum += i ? v[i] : 0;
+		if (v[i] > v[wi])
+			wi = i;
+	}
+	char where[400];
+	dva_scenario_name(&rob->sc[wi], &s->rob, n + nfixed, names, where, sizeof where);
+	if (rob->mean)
+		dva_out(s, "robust: nominal %.6g, mean %.6g, worst sample %.6g (%s)\n", v[0],
+		        sum / (double)(rob->ns - 1), v[wi], where);
+	else
+		dva_out(s, "robust: nominal %.6g, worst %.6g (%s)\n", v[0], v[wi], where);
+	free(v);
+}
+
 static int exec_optimize(dva_ctx *c)
 {
 	dva_dgrid g;
@@ -336,6 +399,8 @@ static int exec_optimize(dva_ctx *c)
 	int vf, vz, vm, vn, rc = -1;
 	dva_objective obj;
 	dva_design_comfort cf;
+	dva_design_rob rob;
+	memset(&rob, 0, sizeof rob);
 	dva_plan *plan = NULL;
 	dva_guard *guard = NULL;
 	memset(&cf, 0, sizeof cf);
@@ -372,11 +437,20 @@ static int exec_optimize(dva_ctx *c)
 		}
 		budget = dva_mu_to_mass(m, (size_t)j, dva_num(c, "total-mu", 0));
 	}
-	double pct = dva_num(c, "robust", 0);
+	double pct = 0;
+	int rmode = 0; /* robust: 0 none, 1 scaled structure (PCT), 2 worst corner, 3 mean */
+	if (robust_mode(c, &rmode, &pct))
+		goto out;
 	double sc[3] = {1 - pct, 1, 1 + pct};
-	size_t ns = pct > 0 ? 3 : 1;
+	size_t ns = rmode == 1 ? 3 : 1;
 	/* comfort needs the response over the signal's band: the whole grid */
-	if (obj == DVA_OBJ_COMFORT)
+	if (rmode >= 2) {
+		if (dva_design_robust(c, &g, obj != DVA_OBJ_COMFORT, cand, nc, n + nfixed,
+		                      rmode == 3, NULL, 0, &rob))
+			goto out;
+		plan = rob.plan;
+		rob.plan = NULL;
+	} else if (obj == DVA_OBJ_COMFORT)
 		plan = dva_design_plan(c, &g, 0, cand, nc, ns > 1 ? sc : NULL, ns);
 	else
 		plan = dva_design_plan(c, &g, 1, cand, nc, ns > 1 ? sc : NULL, ns);
@@ -386,6 +460,7 @@ static int exec_optimize(dva_ctx *c)
 	if (dva_design_outside(c, "outside", &margin))
 		goto out;
 	int limits = s->limit_stroke > 0 || s->limit_force > 0;
+	/* in service (robust worst|mean) the rule and the limits hold for the design as built */
 	if ((!isnan(margin) || limits) &&
 	    !(guard = dva_design_guard(c, &g, margin, cand, nc, ns > 1 ? sc : NULL, ns)))
 		goto out;
@@ -416,6 +491,15 @@ static int exec_optimize(dva_ctx *c)
 	                  .ext = cf.have ? comfort_fn : NULL,
 	                  .ext_data = &cf,
 	                  .guard = guard,
+	                  .rob = &s->rob,
+	                  /* the mean over the samples only, the worst over the nominal too */
+	                  .scen = rmode == 3   ? rob.sc + 1
+	                          : rmode == 2 ? rob.sc
+	                                       : NULL,
+	                  .nscen = rmode == 3   ? rob.ns - 1
+	                           : rmode == 2 ? rob.ns
+	                                        : 0,
+	                  .robust_mean = rmode == 3,
 	                  .seed = (unsigned long)dva_num(c, "seed", 1),
 	                  .cancel = dva_design_cancel,
 	                  .cancel_data = s,
@@ -447,10 +531,18 @@ static int exec_optimize(dva_ctx *c)
 	char from[64] = "";
 	if (starts > 1)
 		snprintf(from, sizeof from, "; best of %u starts, seed %lu", starts, won);
+	char how[240] = "";
+	if (ns > 1)
+		snprintf(how, sizeof how, " (worst case of 3 mistunings)");
+	if (rmode >= 2) {
+		char d[200];
+		dva_design_rob_describe(s, &rob, d, sizeof d);
+		snprintf(how, sizeof how, " (%s)", d);
+	}
 	snprintf(title, sizeof title,
 	         "optimize %s over %.6g .. %.6g Hz%s: %.6g -> %.6g%s (%zu evaluations%s)",
-	         dva_objective_name(obj), g.lo, g.hi, ns > 1 ? " (worst case of 3 mistunings)" : "",
-	         r.start, r.value, r.stopped ? ", interrupted: best so far" : "", r.nevals, from);
+	         dva_objective_name(obj), g.lo, g.hi, how, r.start, r.value,
+	         r.stopped ? ", interrupted: best so far" : "", r.nevals, from);
 	dva_table *t = dva_table_new(title, 5, head);
 	for (size_t k = 0; k < n; k++) {
 		size_t row = dva_table_row(t);
@@ -469,6 +561,8 @@ static int exec_optimize(dva_ctx *c)
 	if (ns > 1)
 		dva_out(s, "robust (frequencies x %.4g, 1, %.4g): worst %.6g, mean %.6g\n", 1 - pct,
 		        1 + pct, r.worst, r.mean);
+	if (rmode >= 2)
+		report_robust(c, plan, &rob, best, n, fixed, nfixed, obj, &cf);
 	if (s->signal && s->signal->at_output == 0 && !m->frf) {
 		double cb = dva_design_comfort_of(s, NULL, 0, NULL, 0);
 		double c0 = dva_design_comfort_of(s, init, n, fixed, nfixed),
@@ -480,6 +574,7 @@ static int exec_optimize(dva_ctx *c)
 	rc = 0;
 out:
 	dva_plan_free(plan);
+	dva_design_rob_free(&rob);
 	dva_guard_free(guard);
 	dva_design_comfort_free(&cf);
 	free(cand);
@@ -522,13 +617,7 @@ static const dva_argspec optimize_args[] = {
      .meta = "MU"},
     {.key = "seed", .type = ARG_INT, .lo = 0, .hi = 4e9, .meta = "S"},
     {.key = "starts", .type = ARG_INT, .lo = 1, .hi = 64, .meta = "K"},
-    {.key = "robust",
-     .type = ARG_NUM,
-     .dim = "",
-     .lo = 0,
-     .hi = 0.5,
-     .flags = ARG_EXCL_LO,
-     .meta = "PCT"},
+    {.key = "robust", .type = ARG_WORD, .meta = "worst|mean|PCT"},
     {.key = "candidates", .type = ARG_CHOICE, .choices = "antinodes|all"},
     {.key = "outside", .type = ARG_WORD, .meta = "PCT|free"},
     {.key = "radius",
@@ -574,7 +663,10 @@ const dva_cmd_entry cmd_optimize_entry = {
             "runs all that from K seeds S, S+1, ... on both cores and keeps the best (the\n"
             "title names its seed); the same seed and starts repeat exactly. robust PCT: every "
             "modal frequency scaled by 1-PCT, 1 and 1+PCT; the\n"
-            "worst case is minimised and the mean reported. Ctrl-C stops and keeps the best.\n"
+            "worst case is minimised and the mean reported. robust worst: the worst case over\n"
+            "the nominal and the corners of the robust command's tolerances is minimised\n"
+            "(robust check names them); robust mean: the mean over its seeded samples. The\n"
+            "out-of-band rule and the limits hold at nominal. Ctrl-C stops and keeps the best.\n"
             "Active absorbers not named act unchanged during the optimisation.\n"
             "outside PCT (default 5%): a constraint, not a penalty: at every grid frequency\n"
             "outside the band |H| stays at or below (1+PCT) times the bare structure's largest\n"

@@ -52,6 +52,12 @@ int dva_dgrid_get(dva_ctx *c, dva_dgrid *g)
 dva_plan *dva_design_plan(dva_ctx *c, const dva_dgrid *g, int band, const size_t *cand, size_t nc,
                           const double *sc, size_t ns)
 {
+	return dva_design_plan_loaded(c, g, band, cand, nc, sc, NULL, ns);
+}
+
+dva_plan *dva_design_plan_loaded(dva_ctx *c, const dva_dgrid *g, int band, const size_t *cand,
+                                 size_t nc, const double *sc, const double *ms, size_t ns)
+{
 	/* the design plans add the residual undamped: say so rather than answer
 	 * for another structure */
 	if (c->s->model->nr && c->s->model->resid_beta > 0) {
@@ -67,7 +73,8 @@ dva_plan *dva_design_plan(dva_ctx *c, const dva_dgrid *g, int band, const size_t
 	                    .cand = cand,
 	                    .nc = nc,
 	                    .scale = sc,
-	                    .ns = ns};
+	                    .ns = ns,
+	                    .mass_scale = ms};
 	const double *fz = ps.f_hz;
 	size_t k = 0;
 	/* the whole grid may start at 0 Hz: plans need positive frequencies */

@@ -7,6 +7,7 @@
 #include "../core/guard.h"
 #include "../core/optimize.h"
 #include "../core/plan.h"
+#include "../core/robust.h"
 #include "args.h"
 #include "comfort-session.h"
 
@@ -27,6 +28,32 @@ void dva_dgrid_free(dva_dgrid *g);
  * scenario). NULL after failing the command. */
 dva_plan *dva_design_plan(dva_ctx *c, const dva_dgrid *g, int band, const size_t *cand, size_t nc,
                           const double *sc, size_t ns);
+
+/* The same with modal mass factors ms (ns * nm, plan.h: mass_scale; NULL: none). */
+dva_plan *dva_design_plan_loaded(dva_ctx *c, const dva_dgrid *g, int band, const size_t *cand,
+                                 size_t nc, const double *sc, const double *ms, size_t ns);
+
+/* The scenarios of the session's tolerances (robust; robust.h) for na acting
+ * absorbers, and a plan over their structures. */
+typedef struct dva_design_rob {
+	dva_plan *plan;
+	dva_scenario *sc; /* ns: the nominal first, then the corners or the samples */
+	size_t ns;
+	int mean;    /* samples (1) or corners (0) */
+	int bounded; /* corners: the bounded set, not all */
+	size_t full; /* corners: how many all would be */
+	size_t samples;
+	unsigned long seed;
+} dva_design_rob;
+/* Corners (mean 0) or samples (mean 1) over the band (band != 0) or the whole
+ * grid; the structures of extra (nextra, may be NULL) join the plan, their
+ * variant fields set. Fails the command naming robust when no tolerance is
+ * set. */
+int dva_design_robust(dva_ctx *c, const dva_dgrid *g, int band, const size_t *cand, size_t nc,
+                      size_t na, int mean, dva_scenario *extra, size_t nextra, dva_design_rob *r);
+void dva_design_rob_free(dva_design_rob *r);
+/* "worst of the nominal and all 16 corners", "mean of 64 samples, seed 1", ... */
+void dva_design_rob_describe(const dva_session *s, const dva_design_rob *r, char *buf, size_t len);
 
 /* The out-of-band rule of argument key (outside PCT | outside free): the
  * allowed rise outside the band over the bare structure's third-octave

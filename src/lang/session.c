@@ -76,6 +76,9 @@ dva_session *dva_session_new(dva_frontend *fe)
 	s->solver = DVA_SOLVER_FAST;
 	s->comfort_lo = 0.5;
 	s->comfort_hi = 80;
+	s->rob.temp_ref = 20;
+	s->rob_samples = 64;
+	s->rob_seed = 1;
 	/* the curve cache (live.h); without it every curve is computed afresh */
 	s->live = dva_live_new();
 	return s;
@@ -1197,6 +1200,24 @@ char *dva_session_script(const dva_session *s)
 		sb_printf(&b, "limit stroke %.17g\n", s->limit_stroke);
 	if (s->limit_force > 0)
 		sb_printf(&b, "limit force %.17g\n", s->limit_force);
+	if (dva_robust_any(&s->rob) || s->rob_samples != 64 || s->rob_seed != 1) {
+		const dva_robust *r = &s->rob;
+		sb_printf(&b, "robust dva-f %.17g dva-zeta %.17g structure %.17g temp-ref %.17g",
+		          r->f_tol, r->zeta_tol, r->struct_tol, r->temp_ref);
+		if (r->temp_on)
+			sb_printf(&b, " temp %.17g %.17g temp-coef %.17g", r->temp_lo, r->temp_hi,
+			          r->temp_coef);
+		if (s->rob_mass_modal > 0)
+			sb_printf(&b, " modal-mass %.17g", s->rob_mass_modal);
+		else if (r->mass_on && s->model) {
+			sb_printf(&b, " mass %.17g on ", s->rob_mass);
+			for (size_t i = 0; i < s->rob_mass_n; i++)
+				sb_printf(&b, "%s%ld", i ? "," : "", s->rob_mass_label[i]);
+		}
+		if (r->max_corners)
+			sb_printf(&b, " corners %zu", r->max_corners);
+		sb_printf(&b, " samples %zu seed %lu\n", s->rob_samples, s->rob_seed);
+	}
 	static const char *fmts[] = {"text", "csv", "markdown", "tsv"};
 	if (s->seat_on) {
 		sb_printf(&b, "seat freq %.17g zeta %.17g", s->seat_f, s->seat_zeta);

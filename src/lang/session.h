@@ -19,6 +19,7 @@
 #include "../core/absorber.h"
 #include "../core/model.h"
 #include "../core/response.h"
+#include "../core/robust.h"
 #include "../core/signal.h"
 #include "command.h"
 #include "fieldspec.h"
@@ -124,6 +125,16 @@ struct dva_session {
 	/* what a built absorber can take (limit): stroke (m) and spring force (N) per
 	 * unit input over the whole grid; 0: no limit */
 	double limit_stroke, limit_force;
+	/* what changes in service (robust): the tolerances, and the mass added to
+	 * the structure at full load: rob_mass kg spread over the nodes
+	 * rob_mass_label (rob_mass_n of them), or rob_mass_modal times every
+	 * modal mass; the sampled mean's count and seed */
+	dva_robust rob;
+	double rob_mass, rob_mass_modal;
+	size_t rob_mass_n;
+	long rob_mass_label[DVA_ROBUST_MAXNODES];
+	size_t rob_samples;
+	unsigned long rob_seed;
 
 	/* the plot view (set xrange, set yrange): x in Hz, y in the response's
 	 * unit; lo == hi: the data's range. Separate from the grid: zooming the
