@@ -257,14 +257,30 @@ static int need_signal(dva_ctx *c)
 	return 0;
 }
 
-/* Comfort carries the signal through the response at the signal's own
- * frequencies: measured FRFs have theirs only (no interpolation). */
-static int need_response_anywhere(dva_ctx *c)
+/* On measured FRFs the signal goes through the table interpolated onto its
+ * lines inside the measured band, and nothing outside it: a note says so,
+ * with the estimated interpolation error and the share of the weighted input
+ * left out (comfort-session.h dva_comfort_frf_info); a warning past 5 %. */
+static int frf_note(dva_ctx *c, dva_wkind w)
 {
-	if (c->s->model && c->s->model->frf)
-		return dva_need_modes(c, NULL,
-		                      "the response at the signal's frequencies (measured FRFs are "
-		                      "known on their lines; dva does not interpolate)");
+	dva_comfort_frfinfo fi;
+	if (dva_comfort_frf_info(c->s, w, &fi, c->e))
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	if (!fi.frf)
+		return 0;
+	const char *wn = dva_weighting_name(w);
+	dva_out(c->s,
+	        "note: measured FRFs: the transmissibility interpolated onto the signal's lines "
+	        "inside %.6g .. %.6g Hz (a cubic in H or 1/H; estimated error of the %s-weighted "
+	        "rms %.3g %% bare, %.3g %% with the absorbers, over %zu PSD lines); outside the "
+	        "band it is taken as 0: %.3g %% of the %s-weighted input energy lies there and is "
+	        "left out\n",
+	        fi.lo, fi.hi, wn, 100 * fi.ierr_bare, 100 * fi.ierr, fi.nlines, 100 * fi.out, wn);
+	if (fi.out > 0.05)
+		dva_warn(c->s,
+		         "%.3g %% of the %s-weighted input energy lies outside the measured FRFs' "
+		         "band %.6g .. %.6g Hz and is left out of the comfort prediction",
+		         100 * fi.out, wn, fi.lo, fi.hi);
 	return 0;
 }
 
@@ -1185,7 +1201,7 @@ static int comfort_series(dva_ctx *c, int need_z, double **yb, double **yd, dva_
 
 static int exec_comfort(dva_ctx *c)
 {
-	if (need_signal(c) || need_response_anywhere(c))
+	if (need_signal(c))
 		return -1;
 	dva_session *s = c->s;
 	const dva_signal *g = s->signal;
@@ -1285,6 +1301,10 @@ static int exec_comfort(dva_ctx *c)
 			        "note: %zu of the signal's %zu channels are not along the model's "
 			        "axis %c and were not used\n",
 			        g->naxes - used, g->naxes, s->model->dof);
+		if (!rc && two)
+			rc = frf_note(c, !strcmp(method, "sperling")  ? DVA_W_SPZ
+			                 : !strcmp(method, "iso2631") ? wiso
+			                                              : wz);
 		if (!rc && !strcmp(method, "sperling"))
 			dva_out(s, "note: the spectral form sums the FFT lines of the whole record "
 			           "(0.5 .. 40 Hz) and depends "
@@ -1345,8 +1365,11 @@ const dva_cmd_entry cmd_comfort_entry = {
         "       the standard's advice when one trips; MSDV_z (Wf, Annex D); with seat channels\n"
         "       the seated evaluation: seat (k 1), backrest (x Wc k 0.8, y/z Wd k 0.5/0.4), feet\n"
         "       (the floor, Wk, k 0.25/0.25/0.4), point totals a_v and the overall total.\n"
-        "vertical wb-iso uses the ISO 2631-4 Wb instead of EN 12299's. Sources and details: "
-        "dva(5).",
+        "vertical wb-iso uses the ISO 2631-4 Wb instead of EN 12299's.\n"
+        "On measured FRFs (load frf) the FRFs are interpolated onto the signal's lines inside\n"
+        "their band and the response outside it is taken as 0; a note gives the estimated\n"
+        "interpolation error and the share of the weighted input energy left out (a warning\n"
+        "past 5 %). Sources and details: dva(5).",
     .args = comfort_args,
     .flags = CMD_LONG | CMD_NOJOURNAL,
     .exec = exec_comfort,
@@ -1792,7 +1815,7 @@ static int write_xcomfort(FILE *out, const void *data, dva_err *e)
 
 static int exec_export_comfort(dva_ctx *c)
 {
-	if (need_signal(c) || need_response_anywhere(c))
+	if (need_signal(c))
 		return -1;
 	const dva_signal *g = c->s->signal;
 	dva_wkind wz = !strcmp(dva_str(c, "vertical", "wb"), "wb-iso") ? DVA_W_WB_ISO : DVA_W_WB;
@@ -1854,6 +1877,8 @@ static int exec_export_comfort(dva_ctx *c)
 	}
 	if (!rc)
 		dva_out(c->s, ")\n");
+	if (!rc && yd)
+		rc = frf_note(c, wz);
 	free(yb);
 	free(yd);
 	return rc;

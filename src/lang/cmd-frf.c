@@ -161,7 +161,9 @@ const dva_cmd_entry cmd_load_frf_entry = {
         "driving-point FRF shows: the peak line, half-power damping and the effective mass\n"
         "1 / (2 zeta w^2 |Im H|), said as an estimate), dva tune, solve, peaks (on the lines,\n"
         "5 % prominence; a warning where the coupling amplifies the FRFs' errors more than\n"
-        "5 times), optimize, sweep mu, export frf work as on a modal model; what needs modes\n"
+        "5 times), optimize, sweep mu, export frf, comfort (the FRFs interpolated onto the\n"
+        "signal's lines, the input outside their band left out, both said) work as on a modal\n"
+        "model; what needs modes\n"
         "(contrib, targets, mode J, robust, total-mu, sweep n, maps over unmeasured nodes)\n"
         "says so. 'freq LO HI' narrows the lines; its spacing is ignored.\n"
         "Example: load frf floor.unv",

@@ -39,11 +39,41 @@ typedef struct tfdata {
 	const dva_absorber *a;
 	size_t na;
 	const dva_excitation *x;
+	int mode; /* on measured FRFs: the interpolant (frf.h DVA_FRF_CUBIC, ...) */
 } tfdata;
+
+/* Measured FRFs know the response inside their band only: there the table
+ * is interpolated onto the signal's lines and coupled as usual; outside the
+ * response is taken as 0 (the input there is left out, and
+ * dva_comfort_frf_info says how much of it). */
+static int frf_tf(const tfdata *d, const double *f, size_t nf, double complex *H, dva_err *e)
+{
+	const dva_frf *r = d->m->frf;
+	double lo = r->f[0], hi = r->f[r->nf - 1];
+	size_t i0 = 0, i1;
+	while (i0 < nf && f[i0] < lo)
+		i0++;
+	for (i1 = i0; i1 < nf && f[i1] <= hi;)
+		i1++;
+	for (size_t i = 0; i < nf; i++)
+		H[i] = 0;
+	if (i1 == i0)
+		return 0;
+	dva_frf *o = dva_frf_resample(r, f + i0, i1 - i0, d->mode, e);
+	if (!o)
+		return -1;
+	dva_model m = *d->m; /* the same model read on the signal's lines */
+	m.frf = o;
+	int rc = dva_response(&m, d->a, d->na, d->x, DVA_SOLVER_FAST, f + i0, i1 - i0, H + i0, e);
+	dva_frf_free(o);
+	return rc;
+}
 
 static int model_tf(void *data, const double *f, size_t nf, double complex *H, dva_err *e)
 {
 	const tfdata *d = data;
+	if (d->m->frf)
+		return frf_tf(d, f, nf, H, e);
 	return dva_response(d->m, d->a, d->na, d->x, DVA_SOLVER_FAST, f, nf, H, e);
 }
 
@@ -89,7 +119,7 @@ int dva_comfort_carry(const dva_session *s, const dva_absorber *a, size_t na, do
 		free(out);
 		return -1;
 	}
-	tfdata d = {s->model, a, na, &xc};
+	tfdata d = {s->model, a, na, &xc, DVA_FRF_CUBIC};
 	dva_xfer t;
 	dva_xfer_init(&t, x, g->n, g->rate);
 	int rc = dva_xfer_apply(&t, model_tf, &d, out, info, e);
@@ -127,7 +157,8 @@ int dva_comfort_seat(const dva_session *s, const dva_absorber *a, size_t na, dou
 	if (vertical(s, &ch, e))
 		return -1;
 	const dva_signal *g = s->signal;
-	seatdata d = {{s->model, a, na, NULL}, !g->at_output, s->seat_f, s->seat_zeta};
+	seatdata d = {
+	    {s->model, a, na, NULL, DVA_FRF_CUBIC}, !g->at_output, s->seat_f, s->seat_zeta};
 	dva_excitation xc;
 	if (g->at_output) {
 		if (s->seat_has_node && !(s->has_out && s->out_label == s->seat_label))
@@ -226,4 +257,63 @@ int dva_comfort_grid(const dva_session *s, double **f, size_t *nf, dva_err *e)
 	*f = g;
 	*nf = n;
 	return 0;
+}
+
+int dva_comfort_frf_info(const dva_session *s, dva_wkind w, dva_comfort_frfinfo *fi, dva_err *e)
+{
+	memset(fi, 0, sizeof *fi);
+	const dva_frf *r = s->model ? s->model->frf : NULL;
+	long ch;
+	if (!r || vertical(s, &ch, e))
+		return r ? -1 : 0;
+	const dva_signal *g = s->signal;
+	if (g->at_output)
+		return 0;
+	fi->frf = 1;
+	fi->lo = r->f[0];
+	fi->hi = r->f[r->nf - 1];
+	dva_psd p;
+	if (dva_psd_welch(g->data + (size_t)ch * g->n, g->n, g->rate, 16, &p, e))
+		return -1;
+	double top = (double)(p.nf - 1) * p.df, all = dva_psd_band_rms(&p, w, 0, top);
+	double in = dva_psd_band_rms(&p, w, fmin(fi->lo, top), fmin(fi->hi, top));
+	fi->out = all > 0 ? fmax(0, 1 - in * in / (all * all)) : 0;
+	/* the PSD's lines inside the band: the transmissibility by the cubic and
+	 * by the quadratics, bare and with the absorbers */
+	size_t k0 = (size_t)ceil(fi->lo / p.df), k1 = (size_t)floor(fmin(fi->hi, top) / p.df);
+	int rc = 0;
+	if (k1 >= k0 + 1) {
+		size_t n = k1 - k0 + 1;
+		double *f = malloc(n * sizeof *f);
+		double complex *h = malloc(4 * n * sizeof *h);
+		dva_excitation xc;
+		rc = !f || !h ? dva_err_set(e, "out of memory") : dva_comfort_excitation(s, &xc, e);
+		for (size_t i = 0; i < n && !rc; i++)
+			f[i] = fmax(fi->lo, fmin(fi->hi, (double)(k0 + i) * p.df));
+		for (int bare = 0; bare < 2 && !rc; bare++) {
+			double worst = 0;
+			for (int mode = 0; mode < 3 && !rc; mode++) {
+				tfdata d = {s->model, s->abs, bare ? 0 : s->na, &xc, mode};
+				rc = frf_tf(&d, f, n, h + (size_t)mode * n, e);
+			}
+			if (rc)
+				break;
+			double ref = dva_psd_weighted_rms(&p, w, f, h, n);
+			for (int mode = 1; mode < 3; mode++) {
+				for (size_t i = 0; i < n; i++)
+					h[3 * n + i] = h[(size_t)mode * n + i] - h[i];
+				double d = dva_psd_weighted_rms(&p, w, f, h + 3 * n, n);
+				worst = fmax(worst, ref > 0 ? d / ref : 0);
+			}
+			if (bare)
+				fi->ierr_bare = worst;
+			else
+				fi->ierr = worst;
+		}
+		fi->nlines = n;
+		free(f);
+		free(h);
+	}
+	dva_psd_free(&p);
+	return rc;
 }

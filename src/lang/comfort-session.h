@@ -64,4 +64,21 @@ int dva_comfort_estimator(const dva_session *s, dva_comfort_est *est, dva_err *e
  * *f is allocated. Fails without a signal or for an empty band. */
 int dva_comfort_grid(const dva_session *s, double **f, size_t *nf, dva_err *e);
 
+/* A signal at the input carried through measured FRFs (load frf): the
+ * transmissibility is the FRF table interpolated onto the signal's lines
+ * (frf.h, the cubic) inside the measured band lo .. hi and 0 outside, where
+ * nothing was measured. What that leaves out: out, the fraction of the
+ * w-weighted input energy (Welch PSD of the vertical input channel, 16 s
+ * segments) outside the band; and how well the interpolation holds: ierr
+ * (with the session's absorbers) and ierr_bare, the weighted output rms of
+ * the difference between the cubic and the quadratics one degree less over
+ * the weighted output rms, over the PSD's nlines lines in the band. frf is
+ * 0 (and the rest 0) on a modal model or for a signal at the output. */
+typedef struct dva_comfort_frfinfo {
+	int frf;
+	double lo, hi, out, ierr, ierr_bare;
+	size_t nlines;
+} dva_comfort_frfinfo;
+int dva_comfort_frf_info(const dva_session *s, dva_wkind w, dva_comfort_frfinfo *fi, dva_err *e);
+
 #endif

@@ -43,4 +43,61 @@ t "the bare peak on the interpolated lines: $got (closed form on the same lines 
 	'awk -v a="$got" -v b="$want" -v l="$lines" "BEGIN { exit !(a != \"\" && (a / b - 1)^2 < 1e-18 && l < 0.99 * b) }"'
 "$DVA" --no-tui -c "load frf coarse.csv interpolate 0" >out 2>&1
 t "interpolate 0: refused naming the word" 'grep -q "interpolate" out && grep -qi "error\|must\|above" out'
+
+# ---- comfort from a signal through measured FRFs: the plate's FRFs (1.2 x 0.8 x 8 mm steel,
+# 2 %, its 12 analytic modes to 400 Hz summed in awk) at nodes 9, 17, 11 on lines DF apart
+plate() { # DF NF
+	awk -v pts="9 17 11" -v lo=0.5 -v df="$1" -v nf="$2" 'BEGIN { pi = atan2(0, -1); lx = 1.2; ly = 0.8; h = 0.008; E = 210e9; nu = 0.3; rho = 7850; z = 0.02
+		D = E * h^3 / (12 * (1 - nu * nu)); M = rho * h * lx * ly / 4; np = split(pts, p, " ")
+		nj = 0
+		for (mm = 1; mm <= 20; mm++) for (nn = 1; nn <= 20; nn++) {
+			w = pi * pi * (mm * mm / lx^2 + nn * nn / ly^2) * sqrt(D / (rho * h))
+			if (w / (2 * pi) <= 400) { nj++; wj[nj] = w
+				for (a = 1; a <= np; a++) { i = (p[a] - 1) % 7; j = int((p[a] - 1) / 7)
+					ph[nj, a] = sin(mm * pi * i / 6) * sin(nn * pi * j / 4) } } }
+		printf "    -1\n   164\n         1SI                            2\n  1.0000000000000000D+00  1.0000000000000000D+00  1.0000000000000000D+00\n  2.7315000000000000D+02\n    -1\n"
+		id = 0
+		for (a = 1; a <= np; a++) for (b = a; b <= np; b++) { id++
+			printf "    -1\n    58\nplate H%d,%d\nNONE\nNONE\nNONE\nNONE\n", p[a], p[b]
+			printf "%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", 4, id, 1, 0, "NONE", p[a], 3, "NONE", p[b], 3
+			printf "%10d%10d%10d%13.5E%13.5E%13.5E\n", 6, nf, 1, lo, df, 0
+			printf "%10d%5d%5d%5d %-20s %-20s\n", 18, 0, 0, 0, "Frequency", "Hz"
+			printf "%10d%5d%5d%5d %-20s %-20s\n", 8, 1, 0, 0, "Displacement", "m"
+			printf "%10d%5d%5d%5d %-20s %-20s\n", 13, 0, 1, 0, "Force", "N"
+			printf "%10d%5d%5d%5d %-20s %-20s\n", 0, 0, 0, 0, "NONE", "NONE"
+			for (k = 0; k < nf; k++) { f = lo + df * k; w = 2 * pi * f; re = 0; im = 0
+				for (j = 1; j <= nj; j++) { ar = wj[j]^2 - w * w; ai = 2 * z * wj[j] * w; d = M * (ar * ar + ai * ai)
+					re += ph[j, a] * ph[j, b] * ar / d; im -= ph[j, a] * ph[j, b] * ai / d }
+				printf "%25.17E%25.17E%s", re, im, (k % 2 || k == nf - 1) ? "\n" : "" }
+			print "    -1" } }'
+}
+P='lx 1.2 ly 0.8 thickness 0.008 E 210e9 nu 0.3 rho 7850 zeta 0.02 nx 7 ny 5 fmax 400'
+ab='input node 9; output node 17; dva add a node 11 mass 0.8 freq 60 zeta 0.08'
+sig='signal synth shape band lo 2 hi 150 rms 1 duration 60 rate 512 seed 1; set format csv; set digits 9; comfort'
+"$DVA" --no-tui -c "model plate $P; $ab; $sig" >modal.out 2>&1
+nmv() { awk -F, '/^"N_MV,z \(partial/ { print $(NF - 4), $(NF - 2) }' "$1"; }
+read mb md <<EOT
+$(nmv modal.out)
+EOT
+for sp in "0.5 800" "2 200"; do
+	set -- $sp
+	plate "$1" "$2" >p.unv
+	"$DVA" --no-tui -c "load frf p.unv; $ab; $sig" >frf.out 2>&1
+	read fb fd <<EOT
+$(nmv frf.out)
+EOT
+	eb=$(sed -n 's/.*estimated error of the wb-weighted rms \([^ ]*\) % bare, \([^ ]*\) % with.*/\1/p' frf.out)
+	ed=$(sed -n 's/.*estimated error of the wb-weighted rms \([^ ]*\) % bare, \([^ ]*\) % with.*/\2/p' frf.out)
+	t "comfort through the plate's FRFs on $1 Hz lines: N_MV,z $fb bare, $fd with the absorber against the modal model's $mb, $md; the differences within the interpolation estimate ($eb %, $ed %)" \
+		'awk -v a="$fb" -v b="$mb" -v c="$fd" -v d="$md" -v x="$eb" -v y="$ed" "BEGIN { u = a / b - 1; v = c / d - 1; if (u < 0) u = -u; if (v < 0) v = -v
+			exit !(a > 0 && b > 0 && c > 0 && d > 0 && x > 0 && y > 0 && u <= x / 100 && v <= y / 100) }" && grep -q "left out" frf.out'
+done
+# a transmissibility of 1 (output at the input) known on 4 .. 60 Hz only: the a_w the FRFs carry
+# against the signal's own a_w says how much of the weighted input was left out, as stated
+awk 'BEGIN { print "freq_hz,H1_1_re,H1_1_im"; for (i = 0; i <= 560; i++) { f = 4 + i * 0.1; printf "%.10g,%.10g,%.10g\n", f, 1e-6 / (1 + f / 10), -1e-7 } }' >one.csv
+"$DVA" --no-tui -c "load frf one.csv; input node 1; output node 1; signal synth shape band lo 2 hi 150 rms 1 duration 60 rate 512 seed 1; set format csv; set digits 9; comfort method iso2631 weighting wb; signal save s.csv; load signal s.csv at output; comfort method iso2631 weighting wb" >one.out 2>&1
+aw=$(sed -n 's/^"a_w z (Wb EN), m\/s^2",\([^,]*\),.*/\1/p' one.out | tr '\n' ' ')
+left=$(sed -n 's/.*taken as 0: \([^ ]*\) % of the wb-weighted input energy.*/\1/p' one.out)
+t "transmissibility 1 on 4 .. 60 Hz: 1 - (a_w carried / a_w of the signal)^2 = the stated $left % left out within 1 point (a_w $aw); warned past 5 %" \
+	'echo "$aw" | awk -v l="$left" "{ r = 1 - (\$1 / \$2)^2; d = r - l / 100; if (d < 0) d = -d; exit !(NF == 2 && l != \"\" && d < 0.01) }" && grep -q "^warning: .* left out of the comfort prediction" one.out'
 done_testing
