@@ -6,6 +6,7 @@
 
 #include <stdio.h>
 
+#include "../core/catalogue.h"
 #include "../core/err.h"
 #include "../core/model.h"
 #include "../core/signal.h"
@@ -89,6 +90,10 @@ typedef struct dva_signal_opts {
 } dva_signal_opts;
 
 void dva_signal_opts_init(dva_signal_opts *o);
+/* catalogue FILE.csv (src/io/catalogue.c): the masses, springs and dampers
+ * an absorber can be built from; out is changed only on success. */
+int dva_io_load_catalogue(const char *path, dva_catalogue *out, dva_err *e);
+
 dva_signal *dva_io_load_signal(const char *path, const dva_signal_opts *o, dva_err *e);
 
 /* The offset of the first byte of s[0..n) that is not well-formed UTF-8, n

@@ -388,6 +388,160 @@ static void report_robust(dva_ctx *c, const dva_plan *plan, const dva_design_rob
 	free(v);
 }
 
+/* The objective of absorbers d (nd, all acting) as optimize ranks designs:
+ * over the session's scenarios (robust worst|mean) or the plan's (worst);
+ * -1 when singular. */
+static int design_value(const dva_plan *plan, int rmode, const dva_design_rob *rob,
+                        const dva_robust *rt, dva_objective obj, dva_design_comfort *cf,
+                        const dva_absorber *d, size_t nd, double *H, double *v)
+{
+	dva_err e;
+	if (rmode >= 2) {
+		if (dva_robust_values(plan, rt, rob->sc, rob->ns, d, nd, obj,
+		                      cf->have ? comfort_fn : NULL, cf, H, &e))
+			return -1;
+		double w = -INFINITY, sum = 0;
+		for (size_t i = 0; i < rob->ns; i++)
+			w = fmax(w, H[i]), sum += i ? H[i] : 0;
+		*v = rmode == 3 ? sum / (double)(rob->ns - 1) : w;
+		return 0;
+	}
+	size_t nf = dva_plan_nf(plan);
+	double complex *X = malloc(nf * sizeof *X);
+	double w = -INFINITY;
+	if (!X)
+		return -1;
+	for (size_t sc = 0; sc < dva_plan_ns(plan); sc++) {
+		if (dva_plan_response(plan, sc, d, nd, X)) {
+			free(X);
+			return -1;
+		}
+		double x = obj == DVA_OBJ_COMFORT ? comfort_fn(cf, dva_plan_freqs(plan), X, nf)
+		                                  : dva_objective_value(obj, X, nf, 0);
+		w = fmax(w, x);
+	}
+	free(X);
+	*v = w;
+	return isfinite(w) ? 0 : -1;
+}
+
+#define CAT_MAXCOMB 20000
+
+/* The best catalogue combination near the continuous optimum best (n): per
+ * absorber the 2 masses, 3 springs and 2 dampers nearest it (log scale),
+ * fewer while the combinations pass CAT_MAXCOMB; combinations over the mass
+ * budget are skipped; ranked by the guard's violation, then the objective.
+ * The winner into out (n absorbers, on). */
+static int snap_catalogue(dva_ctx *c, const dva_plan *plan, int rmode, const dva_design_rob *rob,
+                          const dva_guard *guard, dva_objective obj, dva_design_comfort *cf,
+                          const dva_tuning *best, size_t n, const dva_absorber *fixed,
+                          size_t nfixed, double budget, dva_absorber *out, double *value,
+                          double *viol_out, size_t *ncomb, char *how, size_t hlen)
+{
+	const dva_catalogue *cat = &c->s->cat;
+	int hc = cat->n[DVA_CAT_C] > 0;
+	size_t want[3] = {2, 3, hc ? 2 : 1};
+	/* per absorber its options (m, k, c): each of the masses nearest its
+	 * optimum's, the springs nearest that mass times its optimum's w^2 (its
+	 * tuning kept), the dampers nearest its damping ratio on that m and k */
+	static double opt[DVA_PLAN_MAXABS][12][3];
+	size_t nopt[DVA_PLAN_MAXABS];
+	for (;;) {
+		double total = 1;
+		for (size_t a = 0; a < n; a++) {
+			double w = 2 * M_PI * best[a].f;
+			size_t im[2], ik[3], ic[2], nm, nk, nc;
+			nopt[a] = 0;
+			nm = dva_catalogue_near(cat, DVA_CAT_M, best[a].m, want[0], im);
+			for (size_t x = 0; x < nm; x++) {
+				double m = cat->v[DVA_CAT_M][im[x]];
+				nk = dva_catalogue_near(cat, DVA_CAT_K, m * w * w, want[1], ik);
+				for (size_t y = 0; y < nk; y++) {
+					double k = cat->v[DVA_CAT_K][ik[y]],
+					       cz = 2 * best[a].zeta * sqrt(k * m);
+					nc = hc ? dva_catalogue_near(cat, DVA_CAT_C,
+					                             cz > 0 ? cz : 1e-300, want[2],
+					                             ic)
+					        : 1;
+					for (size_t z = 0; z < nc; z++) {
+						double *o = opt[a][nopt[a]++];
+						o[0] = m, o[1] = k;
+						/* no dampers: the optimum's damping ratio on m and
+						 * k */
+						o[2] = hc ? cat->v[DVA_CAT_C][ic[z]] : cz;
+					}
+				}
+			}
+			total *= (double)nopt[a];
+		}
+		if (total <= CAT_MAXCOMB || (want[0] == 1 && want[1] == 1 && want[2] == 1))
+			break;
+		if (want[1] > 1)
+			want[1]--;
+		else if (want[2] > 1)
+			want[2]--;
+		else
+			want[0]--;
+	}
+	snprintf(how, hlen,
+	         "the %zu mass%s nearest each absorber's optimum, the %zu spring%s nearest its "
+	         "tuning on each%s",
+	         want[0], want[0] > 1 ? "es" : "", want[1], want[1] > 1 ? "s" : "",
+	         hc ? (want[2] > 1 ? " and the 2 dampers nearest its damping ratio"
+	                           : " and the damper nearest its damping ratio")
+	            : "");
+	size_t ns = rmode >= 2 ? rob->ns : 1;
+	double *vals = malloc((ns ? ns : 1) * sizeof *vals);
+	double complex *G = guard ? malloc(dva_guard_work(guard) * sizeof *G) : NULL;
+	if (!vals || (guard && !G)) {
+		free(vals), free(G);
+		return dva_fail(c, NULL, "out of memory");
+	}
+	size_t pos[DVA_PLAN_MAXABS] = {0};
+	dva_absorber d[DVA_PLAN_MAXABS];
+	double bv = INFINITY, bviol = INFINITY;
+	int found = 0;
+	*ncomb = 0;
+	for (size_t k = 0; k < nfixed; k++)
+		d[n + k] = fixed[k];
+	for (;;) {
+		double mt = 0;
+		for (size_t a = 0; a < n; a++) {
+			const double *o = opt[a][pos[a]];
+			d[a] = dva_tuning_absorber(&best[a]);
+			d[a].m = o[0], d[a].k = o[1], d[a].c = o[2];
+			mt += d[a].m;
+		}
+		if (mt <= budget * (1 + 1e-9)) {
+			double v, viol = 0;
+			(*ncomb)++;
+			if (design_value(plan, rmode, rob, &c->s->rob, obj, cf, d, n + nfixed, vals,
+			                 &v) == 0) {
+				if (guard)
+					viol = dva_guard_violation(guard, d, n + nfixed, G, NULL);
+				if (viol < bviol || (viol == bviol && v < bv)) {
+					bv = v, bviol = viol, found = 1;
+					memcpy(out, d, n * sizeof *d);
+				}
+			}
+		}
+		size_t a = 0;
+		while (a < n && ++pos[a] == nopt[a])
+			pos[a++] = 0;
+		if (a == n)
+			break;
+	}
+	free(vals), free(G);
+	if (!found)
+		return dva_fail(
+		    c, NULL,
+		    "no combination of the catalogue's values near the optimum keeps the "
+		    "mass budget (%.6g kg): %s",
+		    budget, how);
+	*value = bv, *viol_out = bviol;
+	return 0;
+}
+
 static int exec_optimize(dva_ctx *c)
 {
 	dva_dgrid g;
@@ -520,11 +674,42 @@ static int exec_optimize(dva_ctx *c)
 		dva_fail(c, NULL, "%s", c->e->msg);
 		goto out;
 	}
+	int snapped = 0;
+	double cont = r.value, catv = 0, catviol = 0;
+	size_t ncomb = 0;
+	char chow[160] = "";
+	dva_absorber pick[DVA_PLAN_MAXABS];
+	if (s->cat.path[0] && !dva_has(c, "continuous")) {
+		if (snap_catalogue(c, plan, rmode, &rob, guard, obj, &cf, best, n, fixed, nfixed,
+		                   budget, pick, &catv, &catviol, &ncomb, chow, sizeof chow))
+			goto out;
+		snapped = 1;
+		for (size_t k = 0; k < n; k++) {
+			best[k].m = pick[k].m;
+			best[k].f = dva_absorber_freq(&pick[k]);
+			best[k].zeta = dva_absorber_zeta(&pick[k]);
+		}
+		r.value = catv;
+		if (guard) {
+			double complex *G = malloc(dva_guard_work(guard) * sizeof *G);
+			dva_absorber d[DVA_PLAN_MAXABS];
+			memcpy(d, pick, n * sizeof *d);
+			memcpy(d + n, fixed, nfixed * sizeof *d);
+			if (G) {
+				r.violation = dva_guard_violation(guard, d, n + nfixed, G, &r.use);
+				r.feasible = r.violation == 0;
+				r.outside = r.use.outside;
+			}
+			free(G);
+		}
+	}
 	for (size_t k = 0; k < n; k++) {
 		dva_absorber *a = &s->abs[idx[k]];
 		a->node = best[k].node;
 		a->m = best[k].m;
 		dva_tuning_kc(best[k].m, best[k].f, best[k].zeta, &a->k, &a->c);
+		if (snapped) /* the catalogue's values themselves */
+			a->m = pick[k].m, a->k = pick[k].k, a->c = pick[k].c;
 	}
 	static const char *const head[] = {"name", "node", "f_hz", "zeta", "mass_kg"};
 	char title[240];
@@ -554,6 +739,11 @@ static int exec_optimize(dva_ctx *c)
 	}
 	dva_emit_table(s, t);
 	dva_table_free(t);
+	if (snapped)
+		dva_out(s,
+		        "catalogue: %.6g (continuous optimum %.6g, %+.2f %%), the best of %zu "
+		        "combinations of %s within the mass budget (%.6g kg)\n",
+		        catv, cont, 100 * (catv / cont - 1), ncomb, chow, budget);
 	if (isnan(margin))
 		report_outside_free(c, &g);
 	if (guard)
@@ -619,6 +809,7 @@ static const dva_argspec optimize_args[] = {
     {.key = "starts", .type = ARG_INT, .lo = 1, .hi = 64, .meta = "K"},
     {.key = "robust", .type = ARG_WORD, .meta = "worst|mean|PCT"},
     {.key = "candidates", .type = ARG_CHOICE, .choices = "antinodes|all"},
+    {.key = "continuous", .type = ARG_FLAG},
     {.key = "outside", .type = ARG_WORD, .meta = "PCT|free"},
     {.key = "radius",
      .type = ARG_NUM,

@@ -558,7 +558,14 @@ dva_table *dva_absorbers_table(const dva_session *s)
 	    s->motion ? "1 m/s^2 of input acceleration" : "1 N at each input");
 	/* the use of the limits only when there are limits */
 	int use = s->limit_stroke > 0 || s->limit_force > 0;
-	dva_table *t = dva_table_new(title, use ? 19 : 17, head);
+	/* the catalogue's lines of each absorber's values, last, when there is one */
+	int cat = s->cat.path[0] != 0;
+	size_t nh = (use ? 19 : 17) + (size_t)cat;
+	const char *hd[20];
+	memcpy(hd, head, sizeof head);
+	if (cat)
+		hd[nh - 1] = "catalogue";
+	dva_table *t = dva_table_new(title, nh, hd);
 	if (!t)
 		return NULL;
 	double *f = NULL;
@@ -638,6 +645,21 @@ dva_table *dva_absorbers_table(const dva_session *s)
 			if (use && s->limit_force > 0)
 				dva_table_set(t, r, 18, "%.1f",
 				              100 * a->k * gbest / s->limit_force);
+		}
+		if (cat) {
+			long jm = dva_catalogue_find(&s->cat, DVA_CAT_M, a->m),
+			     jk = dva_catalogue_find(&s->cat, DVA_CAT_K, a->k),
+			     jc = dva_catalogue_find(&s->cat, DVA_CAT_C, a->c);
+			if (jm < 0 || jk < 0 || (s->cat.n[DVA_CAT_C] && jc < 0))
+				dva_table_set(t, r, nh - 1, "none");
+			else if (s->cat.n[DVA_CAT_C])
+				dva_table_set(
+				    t, r, nh - 1, "m:%ld k:%ld c:%ld", s->cat.line[DVA_CAT_M][jm],
+				    s->cat.line[DVA_CAT_K][jk], s->cat.line[DVA_CAT_C][jc]);
+			else
+				dva_table_set(t, r, nh - 1, "m:%ld k:%ld",
+				              s->cat.line[DVA_CAT_M][jm],
+				              s->cat.line[DVA_CAT_K][jk]);
 		}
 	}
 	free(f);

@@ -1218,6 +1218,8 @@ char *dva_session_script(const dva_session *s)
 			sb_printf(&b, " corners %zu", r->max_corners);
 		sb_printf(&b, " samples %zu seed %lu\n", s->rob_samples, s->rob_seed);
 	}
+	if (s->cat.path[0])
+		sb_printf(&b, "catalogue '%s'\n", s->cat.path);
 	static const char *fmts[] = {"text", "csv", "markdown", "tsv"};
 	if (s->seat_on) {
 		sb_printf(&b, "seat freq %.17g zeta %.17g", s->seat_f, s->seat_zeta);

@@ -17,6 +17,7 @@
 #include <stdio.h>
 
 #include "../core/absorber.h"
+#include "../core/catalogue.h"
 #include "../core/model.h"
 #include "../core/response.h"
 #include "../core/robust.h"
@@ -135,6 +136,8 @@ struct dva_session {
 	long rob_mass_label[DVA_ROBUST_MAXNODES];
 	size_t rob_samples;
 	unsigned long rob_seed;
+	/* the parts absorbers are built from (catalogue FILE.csv; path "" none) */
+	dva_catalogue cat;
 
 	/* the plot view (set xrange, set yrange): x in Hz, y in the response's
 	 * unit; lo == hi: the data's range. Separate from the grid: zooming the
