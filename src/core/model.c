@@ -482,6 +482,7 @@ dva_model *dva_model_plate(const dva_plate_spec *s, dva_err *e)
 	/* Index bounds: with fmax, m^2/lx^2 <= wmax/c; with a count, the first K
 	 * modes have m, n <= K. */
 	size_t mmax, nmax;
+	double wcap = 0;
 	if (s->fmax > 0) {
 		double q = 2 * M_PI * s->fmax / c;
 		double am = floor(s->lx * sqrt(q)), an = floor(s->ly * sqrt(q));
@@ -500,7 +501,18 @@ dva_model *dva_model_plate(const dva_plate_spec *s, dva_err *e)
 			nmax = nmax < s->max_modes ? nmax : s->max_modes;
 		}
 	} else {
-		mmax = nmax = s->max_modes;
+		/* the first K modes lie inside a rectangle of A x B >= K index pairs
+		 * (A about sqrt(K lx / ly)), so below its corner's frequency: only the
+		 * pairs up to it are listed, about 2 K of them rather than K^2 */
+		size_t K = s->max_modes;
+		double ra = ceil(sqrt((double)K * s->lx / s->ly));
+		size_t A = ra < 1 ? 1 : ra > (double)K ? K : (size_t)ra;
+		size_t B = (K + A - 1) / A;
+		wcap = c * ((double)(A * A) / (s->lx * s->lx) + (double)(B * B) / (s->ly * s->ly));
+		double q = wcap / c;
+		double am = floor(s->lx * sqrt(q)) + 1, an = floor(s->ly * sqrt(q)) + 1;
+		mmax = am < (double)K ? (size_t)am : K;
+		nmax = an < (double)K ? (size_t)an : K;
 	}
 	plate_mode *pm = dva_xcalloc(mmax * nmax, sizeof *pm, e);
 	if (!pm)
@@ -511,7 +523,7 @@ dva_model *dva_model_plate(const dva_plate_spec *s, dva_err *e)
 		for (size_t b = 1; b <= nmax; b++) {
 			double w = c * ((double)(a * a) / (s->lx * s->lx) +
 			                (double)(b * b) / (s->ly * s->ly));
-			if (s->fmax > 0 && w > wmax)
+			if ((s->fmax > 0 && w > wmax) || (wcap > 0 && w > wcap))
 				continue;
 			pm[np++] = (plate_mode){w, a, b};
 		}
@@ -519,6 +531,14 @@ dva_model *dva_model_plate(const dva_plate_spec *s, dva_err *e)
 	size_t nm = np;
 	if (s->max_modes && nm > s->max_modes)
 		nm = s->max_modes;
+	if ((double)(s->nx * s->ny) * (double)nm > DVA_PLATE_MAXVALS) {
+		dva_err_set(e,
+		            "plate: %zu x %zu nodes x %zu modes is more than %.0f shape values; "
+		            "fewer nodes or modes",
+		            s->nx, s->ny, nm, DVA_PLATE_MAXVALS);
+		free(pm);
+		return NULL;
+	}
 	dva_model *m = dva_model_new(s->nx * s->ny, nm, e);
 	if (!m) {
 		free(pm);

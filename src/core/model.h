@@ -133,7 +133,9 @@ typedef struct dva_plate_spec {
 /* Simply supported Kirchhoff plate: w_mn = pi^2 (m^2/lx^2 + n^2/ly^2) sqrt(D/(rho h)),
  * D = E h^3 / (12 (1 - nu^2)), phi_mn = sin(m pi x/lx) sin(n pi y/ly),
  * M_mn = rho h lx ly / 4. Nodes are labelled 1.. row by row (x fastest); the
- * mesh is the grid's quads. */
+ * mesh is the grid's quads. At most DVA_PLATE_MAXVALS shape values (nodes
+ * x modes, 800 MB of them). */
+#define DVA_PLATE_MAXVALS 1e8
 dva_model *dva_model_plate(const dva_plate_spec *s, dva_err *e);
 /* rho h times the integral of phi_mn over the plate: the participation of
  * mode (m, n) in a rigid translation of its supports. */

@@ -172,6 +172,32 @@ static double mass_scale(const dva_plan_spec *s, size_t sc, size_t j)
 	return s->scale && s->mass_scale ? s->mass_scale[sc * s->model->nm + j] : 1.0;
 }
 
+/* whether dva_plan_new keeps every candidate pair (hcc) */
+static int plan_full(const dva_plan_spec *s, double ns)
+{
+	return s->model->frf || s->full_pairs > 0 ||
+	       (s->full_pairs == 0 && ns * (double)s->nc * (double)s->nc * (double)s->nf <= 4e6);
+}
+
+double dva_plan_bytes(const dva_plan_spec *s)
+{
+	const dva_model *m = s->model;
+	double nf = (double)s->nf, nc = (double)s->nc, J = (double)m->nm;
+	double ns = s->scale ? (double)s->ns : 1;
+	double nS = s->x->motion || s->x->cased ? 1.0 + (double)s->x->nin : 2;
+	double z = (double)sizeof(double complex), r = (double)sizeof(double);
+	double b = 2 * nf * r + 2 * nc * J * r + (double)m->nn * 2 * r + J * nS * r;
+	b += ns * nf * (J + nS * nS + nc * nS + nc) * z; /* d, hss, hcs, hdiag */
+	b += J * nf * nS * z;                            /* the dgemm's right-hand side */
+	if (s->x->cased)
+		b += nf * (double)s->x->nin * z;
+	if (m->frf)
+		b += nc * nf * nS * z;
+	if (plan_full(s, ns))
+		b += ns * nc * nf * nc * z + fmin(J * nf * nc * z, 32e6);
+	return b;
+}
+
 dva_plan *dva_plan_new(const dva_plan_spec *s, dva_err *e)
 {
 	const dva_model *m = s->model;
@@ -211,8 +237,7 @@ dva_plan *dva_plan_new(const dva_plan_spec *s, dva_err *e)
 	       *phi2 = dva_xcalloc(nc * J, sizeof *phi2, e);
 	long *rpos = dva_xcalloc(m->nn, sizeof *rpos, e);
 	double complex *B = dva_xcalloc(J * nf * nS, sizeof *B, e);
-	int full = m->frf || s->full_pairs > 0 ||
-	           (s->full_pairs == 0 && (double)ns * (double)nc * (double)nc * (double)nf <= 4e6);
+	int full = plan_full(s, (double)ns);
 	if (full)
 		p->hcc = dva_xcalloc(ns * nc * nf * nc, sizeof *p->hcc, e);
 	if (!p->f || !p->w || !p->cand || !p->cidx || !p->phic || !p->d || !p->hss || !p->hcs ||

@@ -40,6 +40,10 @@ typedef struct dva_plan_spec {
 } dva_plan_spec;
 
 dva_plan *dva_plan_new(const dva_plan_spec *s, dva_err *e);
+/* The bytes dva_plan_new(s) allocates for its arrays (the plan's own and its
+ * scratch), computed from the sizes alone so that a job can be refused
+ * before it starts. */
+double dva_plan_bytes(const dva_plan_spec *s);
 void dva_plan_free(dva_plan *p);
 
 size_t dva_plan_nf(const dva_plan *p);

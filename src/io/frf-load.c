@@ -4,6 +4,7 @@
  * lines, with missing reciprocal entries filled and measured pairs checked. */
 #include "io.h"
 #include "iofmt.h"
+#include "memlimit.h"
 #include "uff.h"
 
 #include "../core/response.h"
@@ -85,6 +86,12 @@ static dva_model *build(frf_acc *a, const char *what, dva_err *e)
 	for (size_t i = 0; i < nl; i++)
 		if (np == 0 || lab[i] != lab[np - 1])
 			lab[np++] = lab[i];
+	/* the table keeps every pair of points at every line, measured or not */
+	if (dva_mem_check(e, "load frf", 16.0 * (double)np * (double)np * (double)a->nf,
+	                  "%zu points x %zu points x %zu lines", np, np, a->nf)) {
+		free(lab);
+		return NULL;
+	}
 	dva_model *m = dva_model_new(np, 0, e);
 	dva_frf *r = m ? dva_frf_new(np, a->nf, e) : NULL;
 	if (!r) {

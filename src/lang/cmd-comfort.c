@@ -7,10 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../core/fftsize.h"
 #include "../io/io.h"
 #include "../io/signal-io.h"
 #include "args.h"
 #include "comfort-session.h"
+#include "need.h"
 
 /* ---- load signal ---- */
 
@@ -363,6 +365,13 @@ static int exec_signal_synth(dva_ctx *c)
 	} else if (dva_psd_shape_init(&sh, shape, dva_num(c, "lo", 0.5), dva_num(c, "hi", 80),
 	                              dva_num(c, "rms", 0.3), fs, c->e))
 		return dva_fail(c, !strcmp(shape, "band") ? "lo" : "shape", "%s", c->e->msg);
+	/* the signal, its spectrum and the inverse transform's buffer */
+	if (dva_need(c->s, c->e, 8 * n + 16.0 * (double)dva_fft_size((size_t)n), "%.0f samples",
+	             n)) {
+		free(tf);
+		free(tS);
+		return dva_fail(c, "duration", "%s", c->e->msg);
+	}
 	dva_signal *g = dva_signal_new((size_t)n, 1, fs, c->e);
 	if (!g ||
 	    dva_signal_synth(&sh, fs, (size_t)n, (uint64_t)dva_num(c, "seed", 1), g->data, c->e)) {

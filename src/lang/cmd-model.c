@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "args.h"
+#include "need.h"
 #include "print.h"
 
 /* model sdof freq F mass M [zeta Z] */
@@ -103,6 +104,15 @@ static int exec_plate(dva_ctx *c)
 	int sup = dva_has(c, "support") || dva_has(c, "support-mass");
 	if (sup)
 		p.support_mass = dva_num(c, "support-mass", 1e6 * p.rho * p.h * p.lx * p.ly);
+	/* the shape values and the nodes (twice on a support: the model is solved
+	 * again); with fmax alone the count is known once the modes are listed, and
+	 * the builder's own cap (DVA_PLATE_MAXVALS) bounds it */
+	double nn = (double)p.nx * (double)p.ny;
+	if (p.max_modes && !(p.fmax > 0) &&
+	    dva_need(c->s, c->e,
+	             (sup ? 2 : 1) * nn * (8.0 * (double)p.max_modes + sizeof(dva_node)),
+	             "%zu x %zu nodes x %zu modes", p.nx, p.ny, p.max_modes))
+		return dva_fail(c, NULL, "%s", c->e->msg);
 	dva_model *m = dva_model_plate(&p, c->e);
 	if (!m)
 		return dva_fail(c, NULL, "%s", c->e->msg);

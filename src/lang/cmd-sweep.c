@@ -16,6 +16,7 @@
 #include "../io/sweep-part.h"
 #include "design.h"
 #include "live.h"
+#include "need.h"
 
 typedef enum sweep_kind { SWEEP_MU, SWEEP_N, SWEEP_LOCATION, SWEEP_MAP } sweep_kind;
 
@@ -721,6 +722,12 @@ static int run_sweep(dva_ctx *c, sweep_kind kind)
 			dva_fail(c, "part", "part %zu of %zu: K is at most M", k.part_k, k.part_m);
 			goto out;
 		}
+	}
+	/* each point's curve over the whole grid, and the copy kept for plot */
+	if (!k.part_m && dva_need(s, c->e, 32.0 * (double)npts * (double)g.nf,
+	                          "%zu points x %zu frequencies", npts, g.nf)) {
+		dva_fail(c, NULL, "%s", c->e->msg);
+		goto out;
 	}
 	band = dva_design_plan(c, &g, 1, k.cand, k.nc, NULL, 0);
 	full = band ? dva_design_plan(c, &g, 0, k.cand, k.nc, NULL, 0) : NULL;

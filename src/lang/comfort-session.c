@@ -1,6 +1,8 @@
 /* The loaded signal carried through the model to the output node and turned
  * into comfort indices; see comfort-session.h. */
 #include "comfort-session.h"
+#include "../core/fftsize.h"
+#include "need.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -99,6 +101,11 @@ int dva_comfort_carry(const dva_session *s, const dva_absorber *a, size_t na, do
 		return -1;
 	const dva_signal *g = s->signal;
 	const double *x = g->data + (size_t)ch * g->n;
+	/* the output and its padded copy, the signal's and the response's spectra
+	 * and the transform's buffer */
+	if (!g->at_output && dva_need(s, e, 16.0 * (double)g->n + 24.0 * (double)dva_fft_size(g->n),
+	                              "%zu samples", g->n))
+		return -1;
 	double *out = malloc(g->n * sizeof *out);
 	if (!out)
 		return dva_err_set(e, "out of memory for %zu samples", g->n);

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "design.h"
+#include "need.h"
 #include "print.h"
 
 void dva_dgrid_free(dva_dgrid *g)
@@ -23,6 +24,11 @@ int dva_dgrid_get(dva_ctx *c, dva_dgrid *g)
 	if (dva_session_excitation(c->s, &g->x, c->e) ||
 	    dva_session_freqs(c->s, &g->f, &g->nf, c->e))
 		return dva_fail(c, NULL, "%s", c->e->msg);
+	/* per frequency: the grid, its band part, a response and its plan */
+	if (dva_need(c->s, c->e, 56.0 * (double)g->nf, "%zu points", g->nf)) {
+		dva_dgrid_free(g);
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	}
 	dva_session_band(c->s, g->f, g->nf, &g->lo, &g->hi);
 	const dva_argval *b = dva_arg(c, "band");
 	if (b) {
@@ -81,6 +87,15 @@ dva_plan *dva_design_plan_loaded(dva_ctx *c, const dva_dgrid *g, int band, const
 	while (k < ps.nf && !(fz[k] > 0))
 		k++;
 	ps.f_hz += k, ps.nf -= k;
+	char scen[64] = "";
+	if (sc && ns > 1)
+		snprintf(scen, sizeof scen, " x %zu scenarios", ns);
+	if (dva_need(c->s, c->e, dva_plan_bytes(&ps),
+	             "%zu frequencies x %zu candidate nodes x %zu modes%s", ps.nf, nc,
+	             c->s->model->nm, scen)) {
+		dva_fail(c, NULL, "%s", c->e->msg);
+		return NULL;
+	}
 	dva_plan *p = dva_plan_new(&ps, c->e);
 	if (!p)
 		dva_fail(c, NULL, "%s", c->e->msg);

@@ -6,6 +6,7 @@
 
 #include "../io/io.h"
 #include "live.h"
+#include "need.h"
 #include "paths.h"
 
 #include <errno.h>
@@ -487,6 +488,13 @@ int dva_session_curves(const dva_session *s, double **fp, size_t *nfp, double co
 	memset(&x, 0, sizeof x); /* compared whole by the bare curve's cache */
 	if (dva_session_excitation(s, &x, e) || dva_session_freqs(s, &f, &nf, e))
 		return -1;
+	/* per frequency: the grid, the response plan's frequencies, weights and
+	 * offsets, each curve, and the bare curve's cached copy */
+	double per = 8 + 24 + (bare ? 32 : 0) + (dva ? 16 : 0);
+	if (dva_need(s, e, per * (double)nf, "%zu points", nf)) {
+		free(f);
+		return -1;
+	}
 	double half = bare && dva ? 0.5 : 1;
 	if (bare) {
 		hb = malloc(nf * sizeof *hb);
@@ -744,7 +752,10 @@ static dva_run_result run_checked(dva_session *s, const dva_cmdline *cl, const d
 	dva_ctx ctx = {.s = s, .cl = cl, .cmd = cmd, .args = args, .e = &e};
 	s->quit = 0;
 	s->jtext[0] = 0;
+	const char *word = s->word;
+	s->word = cmd->name;
 	int rc = cmd->exec(&ctx);
+	s->word = word;
 	if (rc != 0) {
 		dva_session_rollback(s, &snap);
 		const dva_token *t = ctx.where ? ctx.where : &cl->tok[0];

@@ -197,8 +197,9 @@ struct dva_session {
 	char jtext[64];
 
 	/* runner state */
-	int depth; /* nesting of `source` */
-	int quit;  /* set by `quit` */
+	const char *word; /* the words of the command that runs (messages), NULL between */
+	int depth;        /* nesting of `source` */
+	int quit;         /* set by `quit` */
 };
 
 #define DVA_CONFINED_INT 256

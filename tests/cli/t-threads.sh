@@ -39,9 +39,11 @@ else
 	out=$( (ulimit -v 150000; OPENBLAS_NUM_THREADS=4 timeout 30 "$DVA" --no-tui -c 'echo hi') 2>&1)
 	rc=$?
 	t "under ulimit -v 150000, echo hi prints and exits 0 (rc $rc)" '[ $rc -eq 0 ] && [ "$out" = hi ]'
-	out=$( (ulimit -v 500000; timeout 60 "$DVA" --no-tui -c 'model sdof freq 10 mass 100 zeta 0.02; freq 1 100 points 10000000; solve') 2>&1)
+	# the sizing that refuses it at once is off here (t-size.sh tests it): the
+	# allocation's own failure is the backstop
+	out=$( (ulimit -v 500000; DVA_MEMORY=off timeout 60 "$DVA" --no-tui -c 'model sdof freq 10 mass 100 zeta 0.02; freq 1 100 points 10000000; solve') 2>&1)
 	rc=$?
-	t "under ulimit -v 500000, a 10-million-point solve says out of memory (rc $rc)" '[ $rc -ne 0 ] && [ $rc -ne 124 ] && echo "$out" | grep -q "out of memory"'
+	t "under ulimit -v 500000 without the sizing, a 10-million-point solve says out of memory (rc $rc)" '[ $rc -ne 0 ] && [ $rc -ne 124 ] && echo "$out" | grep -q "out of memory"'
 fi
 echo "1..$n"
 [ $fail -eq 0 ]

@@ -217,6 +217,39 @@ static void test_plate(void)
 	ok(m && m->nm == count && m->freq[m->nm - 1] <= 200, "plate modes up to 200 Hz: %zu",
 	   m ? m->nm : 0);
 	dva_model_free(m);
+	/* the first K modes of any aspect ratio: those of every index pair up to
+	 * (K, K), sorted (the builder lists only the pairs below a bound) */
+	const size_t ks[] = {1, 2, 7, 50, 333};
+	const double lys[] = {1.2, 0.02, 2, 150};
+	int same = 1;
+	for (size_t q = 0; q < sizeof ks / sizeof *ks; q++)
+		for (size_t r = 0; r < sizeof lys / sizeof *lys; r++) {
+			dva_plate_spec t = s;
+			t.nx = t.ny = 2, t.fmax = 0, t.max_modes = ks[q], t.ly = lys[r];
+			size_t K = ks[q], nall = 0;
+			double *all = malloc(K * K * sizeof *all);
+			for (size_t a = 1; a <= K; a++)
+				for (size_t b = 1; b <= K; b++)
+					all[nall++] = M_PI / 2 *
+					              ((double)(a * a) / (t.lx * t.lx) +
+					               (double)(b * b) / (t.ly * t.ly)) *
+					              sqrt(D / (t.rho * t.h));
+			qsort(all, nall, sizeof *all, cmp_double);
+			dva_model *p = dva_model_plate(&t, &e);
+			same &= p && p->nm == K;
+			for (size_t j = 0; p && j < p->nm && j < K; j++)
+				same &= fabs(p->freq[j] / all[j] - 1) < 1e-13;
+			if (!same)
+				diag("K %zu ly %g: differs", K, t.ly);
+			dva_model_free(p);
+			free(all);
+		}
+	ok(same, "plate: the first K modes equal the sorted K x K index pairs' (K 1..333, ly/lx "
+	         "0.01..75)");
+	dva_plate_spec big = s;
+	big.nx = big.ny = 2000, big.fmax = 0, big.max_modes = 100000;
+	ok(dva_model_plate(&big, &e) == NULL && strstr(e.msg, "more than 100000000 shape values"),
+	   "plate of 2000 x 2000 nodes x 100000 modes refused by its size: %s", e.msg);
 	s.nx = 1;
 	ok(dva_model_plate(&s, &e) == NULL, "plate with 1 node across refused: %s", e.msg);
 	s.nx = 5;
