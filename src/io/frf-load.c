@@ -286,6 +286,115 @@ static void note_coherence(const char *path, const dva_load_opts *o, const dva_u
 		    path, fn->line, fn->rnode, fn->refnode, lo, at, below, n);
 }
 
+/* The FRF of function type 4 at the nodes and directions of a coherence. */
+static const dva_uff_fn *frf_of(const dva_uff_fnset *set, const dva_uff_fn *c)
+{
+	for (size_t i = 0; i < set->n; i++) {
+		const dva_uff_fn *f = &set->fn[i];
+		if (f->type == 4 && f->rnode == c->rnode && f->refnode == c->refnode &&
+		    labs(f->rdir) == labs(c->rdir) && labs(f->refdir) == labs(c->refdir))
+			return f;
+	}
+	return NULL;
+}
+
+/* Each coherence (type 6) onto the FRF it belongs to: the normalised random
+ * error of |H| per line, eps = sqrt(1 - g2) / (|g| sqrt(2 n_d)) (frf.h), n_d
+ * from 'averages N', else from the coherence's or the FRF's ID lines; an
+ * entry filled by reciprocity takes its source's. Without n_d, or where the
+ * lines differ, the coherence is shown only (said). */
+static int attach_coherence(dva_model *m, const dva_uff_fnset *set, const char *path,
+                            const dva_load_opts *o, dva_err *e)
+{
+	dva_frf *r = m->frf;
+	size_t np = r->np, nf = r->nf, used = 0;
+	long nd_used = 0;
+	for (size_t i = 0; i < set->n; i++) {
+		const dva_uff_fn *c = &set->fn[i];
+		if (c->type != 6)
+			continue;
+		long ar = labs(c->rdir), af = labs(c->refdir);
+		char d = ar ? "xyz"[ar > 3 ? 0 : ar - 1] : af ? "xyz"[af > 3 ? 0 : af - 1] : m->dof;
+		long p = dva_model_find(m, c->rnode), q = dva_model_find(m, c->refnode);
+		if (ar > 3 || af > 3 || d != m->dof || p < 0 || q < 0 ||
+		    r->have[(size_t)p * np + (size_t)q] != DVA_FRF_MEASURED) {
+			dva_io_warn(o,
+			            "%s:%ld: coherence of %ld/%ld: no FRF of the model beside it, "
+			            "shown only",
+			            path, c->line, c->rnode, c->refnode);
+			continue;
+		}
+		const dva_uff_fn *h = frf_of(set, c);
+		long nd = o->averages   ? o->averages
+		          : c->averages ? c->averages
+		          : h           ? h->averages
+		                        : 0;
+		if (!nd) {
+			dva_io_warn(
+			    o,
+			    "%s:%ld: coherence of %ld/%ld: the file does not say over how many "
+			    "averages; give 'load frf FILE averages N' to carry it into the "
+			    "random error of the FRF",
+			    path, c->line, c->rnode, c->refnode);
+			continue;
+		}
+		size_t k = 0, bad = 0;
+		double *g2 = malloc(nf * sizeof *g2);
+		if (!g2)
+			return dva_err_set(e, "out of memory");
+		for (size_t j = 0; j < c->n && !bad; j++) {
+			double x = c->even ? c->xmin + (double)j * c->dx : c->x[j];
+			if (!(x > 0))
+				continue;
+			if (k >= nf || fabs(x - r->f[k]) > 1e-9 * r->f[k])
+				bad = 1;
+			else
+				g2[k++] =
+				    c->is_complex ? hypot(c->y[2 * j], c->y[2 * j + 1]) : c->y[j];
+		}
+		if (bad || k != nf) {
+			free(g2);
+			dva_io_warn(o,
+			            "%s:%ld: coherence of %ld/%ld is not on the FRF's lines: shown "
+			            "only",
+			            path, c->line, c->rnode, c->refnode);
+			continue;
+		}
+		if (!r->eps) {
+			r->eps = malloc(nf * np * np * sizeof *r->eps);
+			if (!r->eps) {
+				free(g2);
+				return dva_err_set(e, "out of memory");
+			}
+			for (size_t t = 0; t < nf * np * np; t++)
+				r->eps[t] = NAN;
+		}
+		for (k = 0; k < nf; k++)
+			r->eps[(k * np + (size_t)p) * np + (size_t)q] =
+			    dva_frf_coherence_error(fmin(fmax(g2[k], 0), 1), nd);
+		free(g2);
+		used++;
+		nd_used = nd;
+		dva_io_warn(o,
+		            "%s:%ld: coherence of %ld/%ld carried as the random error of H_%ld,%ld "
+		            "over %ld averages (%s; Bendat & Piersol: sqrt(1 - g2) / (|g| sqrt(2 "
+		            "n_d)))",
+		            path, c->line, c->rnode, c->refnode, c->rnode, c->refnode, nd,
+		            o->averages ? "as given" : "as the file's ID lines say");
+	}
+	if (!r->eps)
+		return 0;
+	r->averages = nd_used;
+	for (size_t p = 0; p < np; p++) /* reciprocity: H_pq = H_qp, and so is its error */
+		for (size_t q = 0; q < np; q++)
+			if (r->have[p * np + q] == DVA_FRF_RECIPROCAL)
+				for (size_t k = 0; k < nf; k++)
+					r->eps[(k * np + p) * np + q] =
+					    r->eps[(k * np + q) * np + p];
+	(void)used;
+	return 0;
+}
+
 static dva_model *load_uff(const char *path, const dva_load_opts *o, int as, long id, dva_err *e)
 {
 	dva_uff_fnset set = {0};
@@ -388,6 +497,10 @@ static dva_model *load_uff(const char *path, const dva_load_opts *o, int as, lon
 	oo.dof = dof ? dof : 'z';
 	a.o = &oo;
 	m = build(&a, "UFF 58", e);
+	if (m && attach_coherence(m, &set, path, &oo, e)) {
+		dva_model_free(m);
+		m = NULL;
+	}
 out:
 	free(x);
 	free(keep);

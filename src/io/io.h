@@ -39,6 +39,10 @@ typedef struct dva_load_opts {
 	void (*progress)(void *data, double frac);
 	void *progress_data;
 	volatile int *cancel; /* non-zero: stop (may be NULL) */
+	/* measured FRFs: the averages behind each FRF estimate (load frf ...
+	 * averages N), for the random error a coherence implies; 0: from the
+	 * file's ID lines when they say it */
+	long averages;
 } dva_load_opts;
 
 void dva_load_opts_init(dva_load_opts *o);

@@ -49,8 +49,9 @@ typedef struct dva_uff_fn {
 	int is_complex;
 	long rnode, rdir, refnode, refdir; /* response and reference node and direction */
 	long id;                           /* function identification number (record 6) */
-	int xtype, ytype, dtype;     /* specific data types of abscissa, ordinate, denominator */
-	char id1[81];                /* ID line 1 (record 1), trimmed */
+	int xtype, ytype, dtype; /* specific data types of abscissa, ordinate, denominator */
+	char id1[81];            /* ID line 1 (record 1), trimmed */
+	long averages; /* a number of averages an ID line gives ("averaging-10", "20 avg"), 0 */
 	char ylabel[21], yunits[21]; /* ordinate axis label and units label */
 	long line;                   /* line of the dataset start, for messages */
 } dva_uff_fn;

@@ -3,6 +3,7 @@
  * ordinates converted to SI; and the time series as a dva_signal. */
 #include "uff-int.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -70,6 +71,40 @@ static double get_f64(const unsigned char *p, int big)
 	return d;
 }
 
+/* The number of averages an ID line (records 1-5) gives, as test software
+ * writes it into the free text: a number next to "averag..." or "avg"
+ * ("averaging-10", "Averages: 20", "20 avg", "navg=8"); 0 when none does. */
+static long id_averages(const char *t)
+{
+	char low[81];
+	size_t n = 0;
+	for (; t[n] && n < sizeof low - 1; n++)
+		low[n] = (char)tolower((unsigned char)t[n]);
+	low[n] = 0;
+	const char *keys[] = {"averag", "avg"};
+	for (size_t q = 0; q < 2; q++) {
+		const char *h = strstr(low, keys[q]);
+		if (!h)
+			continue;
+		const char *p = h + strlen(keys[q]);
+		while (*p && isalpha((unsigned char)*p))
+			p++;
+		while (*p && strchr(" _-=:#", *p))
+			p++;
+		if (isdigit((unsigned char)*p))
+			return strtol(p, NULL, 10);
+		p = h; /* "20 averages" */
+		while (p > low && strchr(" _-", p[-1]))
+			p--;
+		const char *d = p;
+		while (d > low && isdigit((unsigned char)d[-1]))
+			d--;
+		if (d < p)
+			return strtol(d, NULL, 10);
+	}
+	return 0;
+}
+
 /* Reads one 58 or 58b after its number line. */
 static int read_58(fn_acc *a, uff_cur *c, int binary, const long bh[4], dva_err *e)
 {
@@ -99,8 +134,12 @@ static int read_58(fn_acc *a, uff_cur *c, int binary, const long bh[4], dva_err 
 			return uff_fail(c, e,
 			                "expected an ID line (dataset 58 records 1-5), found the "
 			                "end of the dataset");
+		char idl[81];
+		uff_col_text(c, 0, 80, idl, sizeof idl);
 		if (i == 0)
-			uff_col_text(c, 0, 80, fn.id1, sizeof fn.id1);
+			snprintf(fn.id1, sizeof fn.id1, "%s", idl);
+		if (!fn.averages)
+			fn.averages = id_averages(idl);
 	}
 	if (uff_need(c, "the function identification (dataset 58 record 6)", e))
 		return -1;

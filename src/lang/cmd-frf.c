@@ -53,6 +53,7 @@ static int exec_load_frf(dva_ctx *c)
 		o.dof_given = 1;
 	}
 	o.warn = on_warn;
+	o.averages = (long)dva_num(c, "averages", 0);
 	o.progress_data = c->s;
 	o.cancel = (volatile int *)c->s->interrupt;
 	int as = -1;
@@ -118,6 +119,7 @@ static const dva_argspec load_frf_args[] = {
     {.key = "as", .type = ARG_CHOICE, .choices = "receptance|mobility|accelerance"},
     {.key = "dof", .type = ARG_CHOICE, .choices = "z|x|y"},
     {.key = "id", .type = ARG_INT, .lo = 1, .hi = 2e9, .meta = "N"},
+    {.key = "averages", .type = ARG_INT, .lo = 1, .hi = 1e9, .meta = "N"},
     {.key = "interpolate",
      .type = ARG_NUM,
      .dim = "Hz",
@@ -140,11 +142,15 @@ const dva_cmd_entry cmd_load_frf_entry = {
         "response and reference nodes the points, converted to receptance by its ordinate\n"
         "type (8 displacement, 11 velocity, 12 acceleration over 13 force) and its units;\n"
         "rotational DOFs are neglected (said), one translation is kept (dof, else the\n"
-        "first FRF's); a coherence (type 6) is shown, not used. FILE.csv: a header\n"
+        "first FRF's); a coherence (type 6) is shown and, with the number of averages n_d\n"
+        "(averages N, or an ID line's 'averaging-10', '20 avg'), carried as the random\n"
+        "error of |H|, sqrt(1 - g2) / (|g| sqrt(2 n_d)) (Bendat & Piersol), into the noise\n"
+        "note of solve and peaks. FILE.csv: a header\n"
         "freq_hz,H3_1_re,H3_1_im,... (H<out>_<in>: x at\n"
         "node out per force at node in) with _re/_im or _mag and _deg or _rad columns, SI.\n"
         "  as KIND   the ordinates are receptance (CSV default), mobility or accelerance\n"
         "  dof z|x|y the direction to keep from a universal file\n"
+        "  averages N  the averages behind each FRF (for a coherence's random error)\n"
         "  id N      only the datasets 58 of function ID N (export frf writes the bare\n"
         "            response as ID 1, the one with absorbers as ID 2)\n"
         "  interpolate DF  lines DF Hz apart from the first measured line to the last,\n"

@@ -50,21 +50,28 @@ static void note_lines(dva_ctx *c, int prominent)
 /* An error e in the driving-point FRF H at an absorber becomes e |R / (H + R)|
  * in the coupled response (first order, one absorber): large where H + R is
  * small, near the coupled system's anti-resonances. Said when it passes
- * DVA_FRF_GAIN_WARN in the band. */
+ * DVA_FRF_GAIN_WARN in the band. Where a coherence gave the driving-point
+ * FRFs' random error eps (frf.h), the coupled response's is
+ * sqrt(sum over the absorbers of (eps g)^2), said as a note with its largest
+ * value and a warning past DVA_FRF_RANDOM_WARN. */
+#define DVA_FRF_RANDOM_WARN 0.05
 static void warn_gain(dva_ctx *c, double lo, double hi)
 {
 	const dva_session *s = c->s;
 	const dva_frf *r = s->model ? s->model->frf : NULL;
 	if (!r)
 		return;
-	double worst = 0, fw = 0;
+	double worst = 0, fw = 0, rworst = 0, rf = 0, rin = 0, rg = 0, inmax = 0;
 	const char *who = NULL;
-	for (size_t n = 0; n < s->na; n++) {
-		const dva_absorber *a = &s->abs[n];
-		if (!a->on || r->have[a->node * r->np + a->node] == DVA_FRF_MISSING)
+	size_t np = r->np, nk = 0;
+	for (size_t k = 0; k < r->nf; k++) {
+		if (r->f[k] < lo || r->f[k] > hi)
 			continue;
-		for (size_t k = 0; k < r->nf; k++) {
-			if (r->f[k] < lo || r->f[k] > hi)
+		double s2 = 0, ein = 0, gin = 0;
+		int any = 0;
+		for (size_t n = 0; n < s->na; n++) {
+			const dva_absorber *a = &s->abs[n];
+			if (!a->on || r->have[a->node * np + a->node] == DVA_FRF_MISSING)
 				continue;
 			double complex R = dva_absorber_coupling(a->m, a->k, a->c,
 			                                         2 * M_PI * r->f[k]),
@@ -72,7 +79,19 @@ static void warn_gain(dva_ctx *c, double lo, double hi)
 			double g = cabs(R) / cabs(h + R);
 			if (g > worst)
 				worst = g, fw = r->f[k], who = a->name;
+			double ep = r->eps ? r->eps[(k * np + a->node) * np + a->node] : NAN;
+			if (!isnan(ep)) {
+				any = 1;
+				s2 += ep * ep * g * g;
+				if (ep * g >= ein * gin)
+					ein = ep, gin = g;
+				inmax = fmax(inmax, ep);
+			}
 		}
+		if (any)
+			nk++;
+		if (any && sqrt(s2) > rworst)
+			rworst = sqrt(s2), rf = r->f[k], rin = ein, rg = gin;
 	}
 	if (worst > DVA_FRF_GAIN_WARN)
 		dva_warn(
@@ -81,6 +100,19 @@ static void warn_gain(dva_ctx *c, double lo, double hi)
 		    "(|R / (H_PP + R)| at absorber %s): the result there is only as good as the "
 		    "FRFs times that",
 		    fw, worst, who);
+	if (!nk)
+		return;
+	dva_out(c->s,
+	        "note: random error from the coherence (%ld averages): the driving-point FRFs' "
+	        "up to %.3g %%; the coupled |H| (first order, through |R / (H_PP + R)|) up to "
+	        "%.3g %% near %.6g Hz (%.3g %% there times the gain %.3g), one standard "
+	        "deviation\n",
+	        r->averages, 100 * inmax, 100 * rworst, rf, 100 * rin, rg);
+	if (rworst > DVA_FRF_RANDOM_WARN)
+		dva_warn(c->s,
+		         "near %.6g Hz the coupled response's random error from the coherence is "
+		         "%.3g %%: more averages, or a better coherence there, before trusting it",
+		         rf, 100 * rworst);
 }
 
 typedef struct curves {

@@ -100,4 +100,60 @@ aw=$(sed -n 's/^"a_w z (Wb EN), m\/s^2",\([^,]*\),.*/\1/p' one.out | tr '\n' ' '
 left=$(sed -n 's/.*taken as 0: \([^ ]*\) % of the wb-weighted input energy.*/\1/p' one.out)
 t "transmissibility 1 on 4 .. 60 Hz: 1 - (a_w carried / a_w of the signal)^2 = the stated $left % left out within 1 point (a_w $aw); warned past 5 %" \
 	'echo "$aw" | awk -v l="$left" "{ r = 1 - (\$1 / \$2)^2; d = r - l / 100; if (d < 0) d = -d; exit !(NF == 2 && l != \"\" && d < 0.01) }" && grep -q "^warning: .* left out of the comfort prediction" one.out'
+
+# ---- coherence carried into the noise analysis: the SDOF primary's receptance (5 .. 15 Hz every
+# 0.01 Hz) as UFF 58 with a coherence g2 = 0.98 - 0.3 exp(-((f - 9.3) / 0.3)^2) whose ID line says
+# "averaging-10"; the absorber 5 kg, 9.5 Hz, zeta 0.1 at the same point (input = output there, so
+# dH_c / H_c = dH / H R / (H + R) exactly to first order). Expected (awk): eps = sqrt(1 - g2) /
+# (sqrt(g2) sqrt(20)), the coupled eps times |R / (H + R)|, its largest value and where.
+sdof() { # the primary's receptance and the closed-form gain at line k: f re im gain
+	awk 'BEGIN { pi = atan2(0, -1); m = 100; k = m * (2 * pi * 10)^2; c = 2 * 0.02 * sqrt(k * m)
+		m2 = 5; k2 = m2 * (2 * pi * 9.5)^2; c2 = 2 * 0.1 * sqrt(k2 * m2)
+		for (i = 0; i <= 1000; i++) { f = 5 + i * 0.01; w = 2 * pi * f; a = k - w * w * m; b = w * c; d = a * a + b * b
+			hr = a / d; hi = -b / d; e = k2 * k2 + w * w * c2 * c2; rr = k2 / e - 1 / (w * w * m2); ri = -w * c2 / e
+			sr = hr + rr; si = hi + ri; printf "%.17g %.17g %.17g %.17g\n", f, hr, hi, sqrt((rr * rr + ri * ri) / (sr * sr + si * si)) } }'
+}
+sdof >sdof.txt
+awk 'function g2(f) { return 0.98 - 0.3 * exp(-((f - 9.3) / 0.3)^2) }
+	{ f[NR] = $1; re[NR] = $2; im[NR] = $3; n = NR }
+	END { printf "    -1\n    58\nH1,1\nNONE\nNONE\nNONE\nNONE\n"
+		printf "%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", 4, 1, 1, 0, "NONE", 1, 3, "NONE", 1, 3
+		printf "%10d%10d%10d%13.5E%13.5E%13.5E\n", 6, n, 1, 5, 0.01, 0
+		printf "%10d%5d%5d%5d %-20s %-20s\n", 18, 0, 0, 0, "Frequency", "Hz"
+		printf "%10d%5d%5d%5d %-20s %-20s\n", 8, 1, 0, 0, "Displacement", "m"
+		printf "%10d%5d%5d%5d %-20s %-20s\n", 13, 0, 1, 0, "Force", "N"
+		printf "%10d%5d%5d%5d %-20s %-20s\n", 0, 0, 0, 0, "NONE", "NONE"
+		for (k = 1; k <= n; k++) printf "%25.17E%25.17E%s", re[k], im[k], (k % 2 == 0 || k == n) ? "\n" : ""
+		printf "    -1\n    -1\n    58\nCoherence 1,1\nNONE\nNONE\nshaker run, averaging-10\nNONE\n"
+		printf "%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", 6, 2, 1, 0, "NONE", 1, 3, "NONE", 1, 3
+		printf "%10d%10d%10d%13.5E%13.5E%13.5E\n", 4, n, 1, 5, 0.01, 0
+		for (r = 8; r <= 11; r++) printf "%10d%5d%5d%5d %-20s %-20s\n", r == 8 ? 18 : 0, 0, 0, 0, "NONE", "NONE"
+		for (k = 1; k <= n; k++) printf "%20.12E%s", g2(f[k]), (k % 4 == 0 || k == n) ? "\n" : ""
+		print "    -1" }' sdof.txt >coh.unv
+want=$(awk '{ g2 = 0.98 - 0.3 * exp(-(($1 - 9.3) / 0.3)^2); e = sqrt(1 - g2) / (sqrt(g2) * sqrt(20)); c = e * $4
+	if (e > emax) emax = e; if (c > cmax) { cmax = c; fm = $1 } } END { printf "%.3g %.3g %.6g", 100 * emax, 100 * cmax, fm }' sdof.txt)
+"$DVA" --no-tui -c "load frf coh.unv; input node 1; output node 1; dva add a node 1 mass 5 freq 9.5 zeta 0.1; solve" >coh.out 2>&1
+got=$(sed -n 's/^note: random error from the coherence (10 averages): the driving-point FRFs. up to \([^ ]*\) %; the coupled |H| (first order, through |R \/ (H_PP + R)|) up to \([^ ]*\) % near \([^ ]*\) Hz.*/\1 \2 \3/p' coh.out)
+t "coherence with 'averaging-10' in its ID line: the random error of H (largest $(echo $got | cut -d' ' -f1) %) and of the coupled |H| through the gain ($(echo $got | cut -d' ' -f2) % near $(echo $got | cut -d' ' -f3) Hz) as Bendat & Piersol and the closed form give ($want)" \
+	'[ -n "$got" ] && [ "$got" = "$want" ] && grep -q "carried as the random error of H_1,1 over 10 averages (as the file" coh.out'
+"$DVA" --no-tui -c "load frf coh.unv averages 40; input node 1; output node 1; dva add a node 1 mass 5 freq 9.5 zeta 0.1; solve" >coh40.out 2>&1
+t "averages 40 overrides the file's 10: the random error halves (sqrt(10/40))" \
+	'grep -q "coherence (40 averages)" coh40.out && awk -v a="$(echo $got | cut -d" " -f2)" -v b="$(sed -n "s/.*the coupled |H| (first order, through |R \/ (H_PP + R)|) up to \([^ ]*\) %.*/\1/p" coh40.out)" "BEGIN { exit !(b > 0 && (b / (a / 2) - 1)^2 < 1e-4) }"'
+# the band is what noise of that size does: complex Gaussian noise of eps per part on each line of
+# H (awk, seeded), through dva; the relative error of the coupled |H| over the predicted eps g has
+# an rms near 1 over the 1001 lines (chi: within 10 %)
+awk 'BEGIN { srand(11); pi = atan2(0, -1); print "freq_hz,H1_1_re,H1_1_im" }
+	function gauss() { return sqrt(-2 * log(1 - rand())) * cos(2 * pi * rand()) }
+	{ g2 = 0.98 - 0.3 * exp(-(($1 - 9.3) / 0.3)^2); e = sqrt(1 - g2) / (sqrt(g2) * sqrt(20)); u = e * gauss(); v = e * gauss()
+	  printf "%.17g,%.17g,%.17g\n", $1, $2 + u * $2 - v * $3, $3 + u * $3 + v * $2 }' sdof.txt >noisy.csv
+"$DVA" --no-tui -c "load frf noisy.csv; input node 1; output node 1; dva add a node 1 mass 5 freq 9.5 zeta 0.1; set digits 17; export frf n.csv" >n.out 2>&1
+chi=$(awk -F, 'NR > 1 { print $7 }' n.csv | paste -d' ' sdof.txt - | awk 'BEGIN { pi = atan2(0, -1) } { f = $1
+	m = 100; k = m * (2 * pi * 10)^2; c = 2 * 0.02 * sqrt(k * m); m2 = 5; k2 = m2 * (2 * pi * 9.5)^2; c2 = 2 * 0.1 * sqrt(k2 * m2); w = 2 * pi * f
+	ar = k - w * w * m + k2; ai = w * (c + c2); br = k2 - w * w * m2; bi = w * c2
+	dr = ar * br - ai * bi - (k2 * k2 - w * w * c2 * c2); di = ar * bi + ai * br - 2 * k2 * w * c2
+	nr = (br * dr + bi * di) / (dr * dr + di * di); ni = (bi * dr - br * di) / (dr * dr + di * di); hc = sqrt(nr * nr + ni * ni)
+	g2 = 0.98 - 0.3 * exp(-((f - 9.3) / 0.3)^2); e = sqrt(1 - g2) / (sqrt(g2) * sqrt(20))
+	z = ($5 - hc) / hc / (e * $4); s += z * z; n++ } END { printf "%.3f", sqrt(s / n) }')
+t "noise of the coherence's size on H: the coupled |H|'s error over the band eps |R / (H + R)| has rms $chi over 1001 lines (1 expected)" \
+	'awk -v x="$chi" "BEGIN { exit !(x > 0.9 && x < 1.1) }"'
 done_testing
