@@ -16,6 +16,9 @@ struct dva_guard {
 	/* the limits: the attachment receptances over the whole grid */
 	double stroke_max, force_max;
 	int motion;
+	double *gw; /* nw PSD weights (the limits under a signal), or NULL */
+	double duration;
+	int rms;
 	size_t nw;
 	double *fw;     /* nw */
 	dva_plan **att; /* nc plans, output at candidate c, or NULL without limits */
@@ -30,7 +33,7 @@ void dva_guard_free(dva_guard *g)
 	if (g->att)
 		for (size_t c = 0; c < g->nc; c++)
 			dva_plan_free(g->att[c]);
-	free(g->att), free(g->fw);
+	free(g->att), free(g->fw), free(g->gw);
 	free(g->f), free(g->lim2), free(g->env);
 	free(g);
 }
@@ -52,10 +55,18 @@ static int make_att(dva_guard *g, const dva_guard_spec *s, const double *fw, siz
 	if (!g->fw || !g->att)
 		return -1;
 	memcpy(g->fw, fw, nw * sizeof *fw);
+	if (s->gw) {
+		g->gw = dva_xcalloc(nw ? nw : 1, sizeof *g->gw, e);
+		if (!g->gw)
+			return -1;
+		memcpy(g->gw, s->gw, nw * sizeof *g->gw);
+		g->duration = s->duration, g->rms = s->rms;
+	}
 	for (size_t c = 0; c < s->nc; c++) {
 		dva_excitation xa = *s->x;
 		xa.out = s->cand[c];
-		xa.kind = DVA_RECEPTANCE;
+		/* under a signal of input acceleration: the node's motion over the input's */
+		xa.kind = s->gw ? DVA_TRANSMISSIBILITY : DVA_RECEPTANCE;
 		dva_plan_spec ps = {.model = s->model,
 		                    .x = &xa,
 		                    .f_hz = fw,
@@ -168,6 +179,21 @@ static int limits_of(const dva_guard *g, const dva_absorber *d, size_t n, double
 			size_t c = dva_plan_cand(g->att[0], d[k].node);
 			if (c >= g->nc || dva_plan_response(g->att[c], sc, d, n, X))
 				return -1;
+			if (g->gw) {
+				double r, pk;
+				dva_spectral_stroke(g->fw, g->gw, g->nw, X, d[k].m, d[k].k, d[k].c,
+				                    g->duration, &r, &pk);
+				double st = g->rms ? r : pk, fo = d[k].k * st;
+				if (g->stroke_max > 0 && st / g->stroke_max - 1 > vs)
+					vs = st / g->stroke_max - 1;
+				if (g->force_max > 0 && fo / g->force_max - 1 > vs)
+					vs = fo / g->force_max - 1;
+				if (u && st > u->stroke)
+					u->stroke = st, u->stroke_hz = NAN, u->stroke_abs = k;
+				if (u && fo > u->force)
+					u->force = fo, u->force_hz = NAN, u->force_abs = k;
+				continue;
+			}
 			for (size_t i = 0; i < g->nw; i++) {
 				double w = 2 * 3.14159265358979323846 * g->fw[i], w2 = w * w;
 				/* relative motion of the mass against its node: X w^2 m / (k - w^2
@@ -230,4 +256,21 @@ double dva_guard_violation(const dva_guard *g, const dva_absorber *d, size_t n,
 	if (v < vl)
 		v = vl;
 	return v > 0 ? v : 0;
+}
+
+void dva_spectral_stroke(const double *f, const double *gw, size_t n, const double complex *T,
+                         double m, double k, double c, double duration, double *rms, double *peak)
+{
+	double m0 = 0, m2 = 0;
+	for (size_t i = 0; i < n; i++) {
+		double w = 2 * 3.14159265358979323846 * f[i], w2 = w * w;
+		double complex den = k - w2 * m + I * w * c;
+		double a = cabs(T[i]) * m / cabs(den), s2 = a * a * gw[i];
+		m0 += s2, m2 += w2 * s2;
+	}
+	*rms = sqrt(m0);
+	double nu = m0 > 0 ? sqrt(m2 / m0) / (2 * 3.14159265358979323846) : 0;
+	double q = nu * duration > 1 ? sqrt(2 * log(nu * duration)) : 0;
+	double pf = q > 0 ? q + 0.5772 / q : 1;
+	*peak = *rms * (pf > 1 ? pf : 1);
 }

@@ -36,7 +36,26 @@ typedef struct dva_guard_spec {
 	size_t nc;
 	const double *scale; /* scenarios as in plan.h (NULL: {1}) */
 	size_t ns;
+	/* the limits under a signal instead of per unit input: gw[i] is the input
+	 * acceleration's one-sided PSD ((m/s^2)^2/Hz) times the width (Hz) of the
+	 * i-th positive grid frequency (NULL: per unit input); duration (s) for
+	 * the peak estimate; rms 1 limits the rms, 0 the peak estimate
+	 * (dva_spectral_response) */
+	const double *gw;
+	double duration;
+	int rms;
 } dva_guard_spec;
+
+/* The stroke of an absorber (m, k, c) under a random input acceleration:
+ * T (n) is its node's displacement over the input's (transmissibility) at
+ * f (Hz), gw the PSD weights as in dva_guard_spec. The relative motion per
+ * input acceleration is |T| m / |k - w^2 m + i w c|; its rms sqrt(m0) with
+ * m0 = sum of its square times gw, and the expected largest peak over
+ * duration s (Davenport, a stationary Gaussian process): rms (sqrt(2 ln
+ * (nu T)) + 0.5772 / sqrt(2 ln (nu T))), nu = sqrt(m2 / m0) / (2 pi) the
+ * mean up-crossing rate (m2 with w^2), the factor at least 1. */
+void dva_spectral_stroke(const double *f, const double *gw, size_t n, const double complex *T,
+                         double m, double k, double c, double duration, double *rms, double *peak);
 
 /* NULL with e set on failure. A band that leaves no grid frequency outside
  * gives a guard that every design keeps. */
@@ -51,7 +70,9 @@ double dva_guard_margin(const dva_guard *g);
 typedef struct dva_guard_use {
 	dva_harm outside;     /* the worst change outside the band against the bare
 	                         envelope (the margin not counted) and where */
-	double stroke, force; /* the largest over the absorbers and the grid, per unit input */
+	double stroke, force; /* the largest over the absorbers and the grid, per unit input
+	                         (under a signal: the largest rms or peak estimate; the
+	                         frequencies NaN) */
 	double stroke_hz, force_hz;
 	size_t stroke_abs, force_abs; /* which absorber (index into the design) */
 } dva_guard_use;

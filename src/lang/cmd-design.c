@@ -915,15 +915,24 @@ static int exec_limit(dva_ctx *c)
 	int b = limit_of(c, "force", "N", &fo);
 	if (b < 0)
 		return -1;
+	const char *un = dva_str(c, "under", NULL);
+	if (un)
+		s->limit_under = !strcmp(un, "unit") ? 0 : !strcmp(un, "signal") ? 1 : 2;
 	s->limit_stroke = st, s->limit_force = fo;
-	if (a == 1 && b == 1) {
+	if (a == 1 && b == 1 && !un) {
 		char bs[32] = "none", bf[32] = "none";
 		if (st > 0)
 			snprintf(bs, sizeof bs, "%.4g m", st);
 		if (fo > 0)
 			snprintf(bf, sizeof bf, "%.4g N", fo);
-		dva_out(s, "limits per %s: stroke %s, spring force %s\n",
-		        s->motion ? "1 m/s^2 of input acceleration" : "1 N at each input", bs, bf);
+		if (s->limit_under)
+			dva_out(s,
+			        "limits under the loaded signal (%s): stroke %s, spring force %s\n",
+			        s->limit_under == 2 ? "rms" : "expected peak", bs, bf);
+		else
+			dva_out(s, "limits per %s: stroke %s, spring force %s\n",
+			        s->motion ? "1 m/s^2 of input acceleration" : "1 N at each input",
+			        bs, bf);
 	}
 	return 0;
 }
@@ -931,6 +940,7 @@ static int exec_limit(dva_ctx *c)
 static const dva_argspec limit_args[] = {
     {.key = "stroke", .type = ARG_WORD, .meta = "LEN|none"},
     {.key = "force", .type = ARG_WORD, .meta = "N|none"},
+    {.key = "under", .type = ARG_CHOICE, .choices = "unit|signal|signal-rms"},
     {0},
 };
 
@@ -944,7 +954,14 @@ const dva_cmd_entry cmd_limit_entry = {
             "shows them (grid_stroke_m, grid_force_n). optimize and the sweeps that retune by\n"
             "optimisation keep them as constraints with the out-of-band rule: a design that\n"
             "breaks one never beats one that keeps them, and when none is found the least-bad\n"
-            "one is returned and said so. dva list shows each absorber's use of them.",
+            "one is returned and said so. dva list shows each absorber's use of them.\n"
+            "under signal: the limits hold for the loaded input signal instead (a signal at\n"
+            "the input: load signal, signal synth): the expected largest stroke over the\n"
+            "signal's duration, from its PSD (Welch, 16 s) through the absorber's relative\n"
+            "motion per input acceleration over the grid, rms m0 and Davenport's peak factor\n"
+            "sqrt(2 ln(nu T)) + 0.5772 / sqrt(2 ln(nu T)), nu = sqrt(m2/m0) / 2 pi; under\n"
+            "signal-rms: the rms; under unit: per unit input again. dva list gives both forms\n"
+            "with a signal at the input (sig_stroke_rms_m, sig_stroke_peak_m, sig_force_peak_n).",
     .args = limit_args,
     .flags = CMD_DESIGN | CMD_LINES,
     .exec = exec_limit,

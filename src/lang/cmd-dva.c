@@ -10,6 +10,7 @@
 #include "../core/tuning-rules.h"
 #include "../core/tuning.h"
 #include "args.h"
+#include "design.h"
 #include "print.h"
 
 static const char *rule_choices = "denhartog|hinf|h2|base|stability";
@@ -560,9 +561,14 @@ dva_table *dva_absorbers_table(const dva_session *s)
 	int use = s->limit_stroke > 0 || s->limit_force > 0;
 	/* the catalogue's lines of each absorber's values, last, when there is one */
 	int cat = s->cat.path[0] != 0;
-	size_t nh = (use ? 19 : 17) + (size_t)cat;
-	const char *hd[20];
+	/* under the loaded input signal, with one: the rms and expected peak */
+	int sig = m && s->signal && !s->signal->at_output;
+	size_t nbase = use ? 19 : 17, nh = nbase + (sig ? 3 : 0) + (size_t)cat;
+	const char *hd[24];
 	memcpy(hd, head, sizeof head);
+	if (sig)
+		hd[nbase] = "sig_stroke_rms_m", hd[nbase + 1] = "sig_stroke_peak_m",
+		hd[nbase + 2] = "sig_force_peak_n";
 	if (cat)
 		hd[nh - 1] = "catalogue";
 	dva_table *t = dva_table_new(title, nh, hd);
@@ -645,6 +651,32 @@ dva_table *dva_absorbers_table(const dva_session *s)
 			if (use && s->limit_force > 0)
 				dva_table_set(t, r, 18, "%.1f",
 				              100 * a->k * gbest / s->limit_force);
+		}
+		if (sig && rc == 0) {
+			/* the node's motion over the input's, through the signal's PSD */
+			dva_excitation xt = x;
+			xt.out = a->node;
+			xt.kind = DVA_TRANSMISSIBILITY;
+			double *gw = NULL, dur = 0, srms, speak;
+			size_t k0 = 0;
+			while (k0 < nf && !(f[k0] > 0))
+				k0++;
+			if (dva_session_response(s, s->abs, s->na, &xt, f + k0, nf - k0, X, 0, 1,
+			                         &e) == 0 &&
+			    dva_signal_weights(s, f + k0, nf - k0, &gw, &dur, &e) == 0) {
+				dva_spectral_stroke(f + k0, gw, nf - k0, X, a->m, a->k, a->c, dur,
+				                    &srms, &speak);
+				dva_table_num(t, r, nbase, srms);
+				dva_table_num(t, r, nbase + 1, speak);
+				dva_table_num(t, r, nbase + 2, a->k * speak);
+				double st = s->limit_under == 2 ? srms : speak;
+				if (use && s->limit_under && s->limit_stroke > 0)
+					dva_table_set(t, r, 17, "%.1f", 100 * st / s->limit_stroke);
+				if (use && s->limit_under && s->limit_force > 0)
+					dva_table_set(t, r, 18, "%.1f",
+					              100 * a->k * st / s->limit_force);
+			}
+			free(gw);
 		}
 		if (cat) {
 			long jm = dva_catalogue_find(&s->cat, DVA_CAT_M, a->m),

@@ -128,6 +128,41 @@ int dva_design_outside(dva_ctx *c, const char *key, double *margin)
 	                key, t->text);
 }
 
+int dva_signal_weights(const dva_session *s, const double *f, size_t n, double **gw,
+                       double *duration, dva_err *e)
+{
+	const dva_signal *sg = s->signal;
+	*gw = NULL;
+	if (!sg || sg->at_output)
+		return dva_err_set(e,
+		                   "the limits under the signal need a signal at the input (load "
+		                   "signal FILE at input, signal synth), or limit under unit");
+	dva_comfort_est est;
+	if (dva_comfort_estimator(s, &est, e))
+		return -1;
+	double *w = calloc(n ? n : 1, sizeof *w);
+	if (!w) {
+		dva_psd_free(&est.psd);
+		return dva_err_set(e, "out of memory");
+	}
+	for (size_t i = 0; i < n; i++) {
+		double S = dva_psd_at(&est.psd, f[i]);
+		double lo = i ? f[i - 1] : f[i], hi = i + 1 < n ? f[i + 1] : f[i];
+		w[i] = S * (hi - lo) / 2;
+	}
+	dva_psd_free(&est.psd);
+	*gw = w, *duration = (double)sg->n / sg->rate;
+	return 0;
+}
+
+int dva_design_signal_weights(dva_ctx *c, const char *key, const double *f, size_t n, double **gw,
+                              double *duration)
+{
+	if (dva_signal_weights(c->s, f, n, gw, duration, c->e))
+		return dva_fail(c, key, "%s", c->e->msg);
+	return 0;
+}
+
 dva_guard *dva_design_guard(dva_ctx *c, const dva_dgrid *g, double margin, const size_t *cand,
                             size_t nc, const double *sc, size_t ns)
 {
@@ -144,7 +179,18 @@ dva_guard *dva_design_guard(dva_ctx *c, const dva_dgrid *g, double margin, const
 	                     .nc = nc,
 	                     .scale = sc,
 	                     .ns = ns};
+	double *gw = NULL;
+	int limits = c->s->limit_stroke > 0 || c->s->limit_force > 0;
+	if (limits && c->s->limit_under) {
+		size_t k0 = 0;
+		while (k0 < g->nf && !(g->f[k0] > 0))
+			k0++;
+		if (dva_design_signal_weights(c, NULL, g->f + k0, g->nf - k0, &gw, &gs.duration))
+			return NULL;
+		gs.gw = gw, gs.rms = c->s->limit_under == 2;
+	}
 	dva_guard *gd = dva_guard_new(&gs, c->e);
+	free(gw);
 	if (!gd)
 		dva_fail(c, NULL, "%s", c->e->msg);
 	return gd;
@@ -153,6 +199,24 @@ dva_guard *dva_design_guard(dva_ctx *c, const dva_dgrid *g, double margin, const
 void dva_design_report_limits(dva_ctx *c, const dva_opt_result *r)
 {
 	const dva_session *s = c->s;
+	if (s->limit_under && (s->limit_stroke > 0 || s->limit_force > 0)) {
+		const char *what = s->limit_under == 2 ? "rms" : "expected peak";
+		if (s->limit_stroke > 0)
+			dva_out(c->s,
+			        "stroke under the signal (%s): at most %.4g m, %.1f %% of the "
+			        "limit %.4g m%s\n",
+			        what, r->use.stroke, 100 * r->use.stroke / s->limit_stroke,
+			        s->limit_stroke,
+			        r->use.stroke > s->limit_stroke * (1 + 1e-9) ? ": broken" : "");
+		if (s->limit_force > 0)
+			dva_out(c->s,
+			        "spring force under the signal (%s): at most %.4g N, %.1f %% of "
+			        "the limit %.4g N%s\n",
+			        what, r->use.force, 100 * r->use.force / s->limit_force,
+			        s->limit_force,
+			        r->use.force > s->limit_force * (1 + 1e-9) ? ": broken" : "");
+		return;
+	}
 	if (s->limit_stroke > 0)
 		dva_out(c->s, "stroke: at most %.4g m at %.6g Hz, %.1f %% of the limit %.4g m%s\n",
 		        r->use.stroke, r->use.stroke_hz, 100 * r->use.stroke / s->limit_stroke,

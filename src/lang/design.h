@@ -65,6 +65,18 @@ int dva_design_outside(dva_ctx *c, const char *key, double *margin);
  * command. */
 dva_guard *dva_design_guard(dva_ctx *c, const dva_dgrid *g, double margin, const size_t *cand,
                             size_t nc, const double *sc, size_t ns);
+/* The loaded signal's input acceleration PSD as weights at the positive
+ * frequencies f (n) of a grid: the Welch PSD of the vertical input channel
+ * (16 s Hann, as the comfort estimate), interpolated, times each
+ * frequency's share of the grid (half the distance between its
+ * neighbours); *gw malloc'd, *duration the signal's length (s). Fails
+ * naming key without a signal at the input. */
+int dva_design_signal_weights(dva_ctx *c, const char *key, const double *f, size_t n, double **gw,
+                              double *duration);
+/* The same for any session, failing with e. */
+int dva_signal_weights(const dva_session *s, const double *f, size_t n, double **gw,
+                       double *duration, dva_err *e);
+
 /* "outside 30 .. 40 Hz: worst +3.7 % at 11.4 Hz against the bare (limit +5 %)"
  * and, when the design breaks the rule, what that means. */
 void dva_design_report_outside(dva_ctx *c, const dva_dgrid *g, double margin,

@@ -1211,6 +1211,8 @@ char *dva_session_script(const dva_session *s)
 		sb_printf(&b, "limit stroke %.17g\n", s->limit_stroke);
 	if (s->limit_force > 0)
 		sb_printf(&b, "limit force %.17g\n", s->limit_force);
+	if (s->limit_under)
+		sb_printf(&b, "limit under %s\n", s->limit_under == 2 ? "signal-rms" : "signal");
 	if (dva_robust_any(&s->rob) || s->rob_samples != 64 || s->rob_seed != 1) {
 		const dva_robust *r = &s->rob;
 		sb_printf(&b, "robust dva-f %.17g dva-zeta %.17g structure %.17g temp-ref %.17g",

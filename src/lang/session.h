@@ -126,6 +126,9 @@ struct dva_session {
 	/* what a built absorber can take (limit): stroke (m) and spring force (N) per
 	 * unit input over the whole grid; 0: no limit */
 	double limit_stroke, limit_force;
+	/* what the limits hold under (limit ... under): 0 per unit input, 1 the
+	 * loaded signal's expected peak, 2 its rms (from the signal's PSD) */
+	int limit_under;
 	/* what changes in service (robust): the tolerances, and the mass added to
 	 * the structure at full load: rob_mass kg spread over the nodes
 	 * rob_mass_label (rob_mass_n of them), or rob_mass_modal times every
