@@ -579,9 +579,13 @@ static int exec_optimize(dva_ctx *c)
 	double budget = total;
 	if (dva_has(c, "total-mass"))
 		budget = dva_num(c, "total-mass", total);
-	if (dva_has(c, "total-mu")) {
-		if (dva_need_modes(c, "total-mu", "a mass ratio (total-mu; give total-mass)"))
+	if (dva_has(c, "total-mu") && m->frf) {
+		/* the effective mass the first absorber's driving-point FRF shows */
+		double fr, zs, me;
+		if (dva_frf_mode(c, s->abs[idx[0]].node, g.lo, g.hi, "total-mu", &fr, &zs, &me))
 			goto out;
+		budget = dva_num(c, "total-mu", 0) * me;
+	} else if (dva_has(c, "total-mu")) {
 		long j = s->abs[idx[0]].mode;
 		if (j < 0) {
 			dva_fail(c, "total-mu",
@@ -844,7 +848,8 @@ const dva_cmd_entry cmd_optimize_entry = {
             "mean (mean |H|, the paper's Eq. 17), rms, comfort (the vertical comfort index\n"
             "6 a_ZP95^Wb predicted from the loaded input signal's PSD; needs response\n"
             "transmissibility). vary (default freq,zeta): freq, zeta, mass (shares of a fixed\n"
-            "total: the current one, total-mass KG or total-mu MU of the first absorber's mode),\n"
+            "total: the current one, total-mass KG or total-mu MU of the first absorber's mode;\n"
+            "on measured FRFs of the effective mass its driving-point FRF's peak shows),\n"
             "node (among candidates: by default the 8 largest-|phi| nodes of each mode in the\n"
             "band, candidates all for every node, radius R for nodes within R of each absorber).\n"
             "Bounds: freq-range (default 0.8 LO .. 1.2 HI), zeta-range (0.002 .. 0.5).\n"

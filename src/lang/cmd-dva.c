@@ -45,25 +45,10 @@ static int tune_rule(dva_ctx *c, dva_absorber *a, const char *rule_word, long j,
 }
 
 /* On measured FRFs there is no mode: the one the driving-point FRF at node
- * shows within the band stands in for it (frf.h dva_frf_pick), said as an
- * estimate. */
+ * shows within the band stands in for it (session.h dva_frf_mode). */
 static int frf_pick(dva_ctx *c, size_t node, double *fr, double *zs, double *me)
 {
-	const dva_model *m = c->s->model;
-	double *f, lo, hi;
-	size_t nf;
-	if (dva_session_freqs(c->s, &f, &nf, c->e))
-		return dva_fail(c, NULL, "%s", c->e->msg);
-	dva_session_band(c->s, f, nf, &lo, &hi);
-	free(f);
-	long lab = m->nodes[node].label;
-	if (dva_frf_pick(m->frf, node, lo, hi, fr, zs, me, c->e))
-		return dva_fail(c, "node", "H_%ld,%ld: %s", lab, lab, c->e->msg);
-	dva_out(c->s,
-	        "note: the peak of H_%ld,%ld at %.6g Hz stands for the mode: effective mass %.4g "
-	        "kg, damping %.3g (half-power), an estimate%s\n",
-	        lab, lab, *fr, *me, *zs, m->frf->nf_meas ? " (on the interpolated lines)" : "");
-	return 0;
+	return dva_frf_mode(c, node, 0, 0, "node", fr, zs, me);
 }
 
 /* A rule on the picked mode: mu = m / m_eff, f and zeta from the 1-DOF rule. */

@@ -170,8 +170,10 @@ const dva_cmd_entry cmd_load_frf_entry = {
         "5 times), optimize, sweep mu, export frf, comfort (the FRFs interpolated onto the\n"
         "signal's lines, the input outside their band left out, both said) work as on a modal\n"
         "model; what needs modes\n"
-        "(contrib, targets, mode J, robust, total-mu, sweep n, maps over unmeasured nodes)\n"
-        "says so. 'freq LO HI' narrows the lines; its spacing is ignored.\n"
+        "(contrib, targets, mode J, robust structure/mass, maps over unmeasured nodes)\n"
+        "says so; sweep n (node ID for mode J) and total-mu use the effective mass the\n"
+        "driving-point FRF shows, robust's absorber tolerances work as on modes.\n"
+        "'freq LO HI' narrows the lines; its spacing is ignored.\n"
         "Example: load frf floor.unv",
     .args = load_frf_args,
     .flags = CMD_DESIGN | CMD_LONG,

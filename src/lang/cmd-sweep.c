@@ -147,13 +147,63 @@ static void point_mu(const sweepctx *k, size_t i, dva_sweep_design *d)
 
 /* ---- sweep n ---- */
 
+/* sweep n on measured FRFs: the mode the driving-point FRF at node ID shows
+ * in the band stands in for mode J (its effective mass for M_j, said as an
+ * estimate); the starting design is Den Hartog's on it. */
+static int setup_n_frf(sweepctx *k)
+{
+	dva_ctx *c = k->c;
+	if (dva_has(c, "mode"))
+		return dva_need_modes(c, "mode", "a mode number");
+	if (!dva_has(c, "node"))
+		return dva_fail(c, NULL,
+		                "sweep n on measured FRFs needs node ID: the attachment point, "
+		                "whose driving-point FRF's peak stands for the mode (there is no "
+		                "mode J to find the antinode of)");
+	size_t node;
+	double fr, z, me;
+	if (dva_arg_node(c, "node", &node) ||
+	    dva_frf_mode(c, node, k->lo, k->hi, "node", &fr, &z, &me))
+		return -1;
+	k->total = dva_has(c, "total-mass") ? dva_num(c, "total-mass", 0)
+	                                    : dva_num(c, "total-mu", 0.05) * me;
+	double mu = k->total / me, ratio, za;
+	if (dva_rule_params(DVA_RULE_DENHARTOG, mu, z, &ratio, &za, c->e))
+		return dva_fail(c, NULL, "%s", c->e->msg);
+	dva_out(c->s, "note: the total mass %.4g kg is mu %.4g of that effective mass\n", k->total,
+	        mu);
+	k->cand = malloc(sizeof *k->cand);
+	if (!k->cand)
+		return no_memory(k);
+	k->cand[0] = node, k->nc = 1;
+	k->base.n = 1;
+	k->base.a[0] = (dva_tuning){node, ratio * fr, za, k->total};
+	k->base.mode[0] = -1;
+	return 0;
+}
+
 static int setup_n(sweepctx *k)
 {
-	if (dva_need_modes(k->c, "mode", "a mode to share absorbers on"))
-		return -1;
 	dva_ctx *c = k->c;
-	const dva_model *m = c->s->model;
+	if (dva_need_model(c))
+		return -1;
 	const dva_argval *v = dva_arg(c, "values");
+	for (size_t q = 0; q < v->nlist; q++)
+		if (!(v->list[q] >= 1 && v->list[q] <= DVA_PLAN_MAXABS &&
+		      v->list[q] == floor(v->list[q])))
+			return dva_fail(c, "values", "numbers of absorbers must be whole, 1..%d",
+			                DVA_PLAN_MAXABS);
+	if (c->s->model->frf) {
+		if (setup_n_frf(k) || values_of(k))
+			return -1;
+		k->most = 0;
+		for (size_t q = 0; q < k->nv; q++)
+			k->most = k->vals[q] > (double)k->most ? (size_t)k->vals[q] : k->most;
+		return 0;
+	}
+	if (!dva_has(c, "mode"))
+		return dva_fail(c, NULL, "sweep n needs mode J: the mode the absorbers share");
+	const dva_model *m = c->s->model;
 	size_t j;
 	if (dva_arg_mode(c, "mode", &j))
 		return -1;
@@ -938,7 +988,7 @@ static const dva_argspec sweep_n_args[] = {
      .flags = ARG_EXCL_LO,
      .group = "budget",
      .meta = "KG"},
-    {.key = "mode", .type = ARG_INT, .lo = 1, .hi = 1e9, .flags = ARG_REQUIRED, .meta = "J"},
+    {.key = "mode", .type = ARG_INT, .lo = 1, .hi = 1e9, .meta = "J"},
     {.key = "node", .type = ARG_INT, .lo = -1e18, .hi = 1e18, .meta = "ID"},
     SWEEP_COMMON,
     {0},
@@ -1001,7 +1051,10 @@ const dva_cmd_entry cmd_sweep_n_entry = {
     .summary = "sweep the number of absorbers at a fixed total mass",
     .help = "VALUES: numbers of absorbers on mode J, at its antinode (or node ID), sharing\n"
             "total-mu MU (default 0.05) or total-mass KG equally; retune optimize by "
-            "default.\n" SWEEP_HELP_TAIL,
+            "default.\n"
+            "On measured FRFs (load frf) node ID, not mode J: the peak its driving-point FRF\n"
+            "shows in the band stands for the mode, total-mu relative to the effective mass\n"
+            "read there (an estimate, said), the start Den Hartog's on it.\n" SWEEP_HELP_TAIL,
     .args = sweep_n_args,
     .flags = CMD_NOJOURNAL | CMD_LONG | CMD_LINES,
     .exec = exec_sweep_n,

@@ -316,6 +316,28 @@ void dva_note_frf_lines(dva_session *s)
 		dva_out(s, "note: %s\n", buf);
 }
 
+int dva_frf_mode(dva_ctx *c, size_t node, double lo, double hi, const char *key, double *fr,
+                 double *zs, double *me)
+{
+	const dva_model *m = c->s->model;
+	if (!(hi > lo)) {
+		double *f;
+		size_t nf;
+		if (dva_session_freqs(c->s, &f, &nf, c->e))
+			return dva_fail(c, NULL, "%s", c->e->msg);
+		dva_session_band(c->s, f, nf, &lo, &hi);
+		free(f);
+	}
+	long lab = m->nodes[node].label;
+	if (dva_frf_pick(m->frf, node, lo, hi, fr, zs, me, c->e))
+		return dva_fail(c, key, "H_%ld,%ld: %s", lab, lab, c->e->msg);
+	dva_out(c->s,
+	        "note: the peak of H_%ld,%ld at %.6g Hz stands for the mode: effective mass %.4g "
+	        "kg, damping %.3g (half-power), an estimate%s\n",
+	        lab, lab, *fr, *me, *zs, m->frf->nf_meas ? " (on the interpolated lines)" : "");
+	return 0;
+}
+
 long dva_session_find_abs(const dva_session *s, const char *name)
 {
 	for (size_t i = 0; i < s->na; i++)

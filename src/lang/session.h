@@ -215,6 +215,12 @@ void dva_session_free(dva_session *s);
  * what the lines are and the estimated error, for a note or a file's header
  * (the length written; 0 and "" otherwise). dva_note_frf_lines prints it as
  * a note (after every command flagged CMD_LINES). */
+/* On measured FRFs: the mode the driving-point FRF at node shows in lo .. hi
+ * (the session's band when hi <= lo) stands in for a modal one (frf.h
+ * dva_frf_pick: the peak line, half-power damping, effective mass), said as
+ * an estimate in a note; an error names key. */
+int dva_frf_mode(dva_ctx *c, size_t node, double lo, double hi, const char *key, double *fr,
+                 double *zs, double *me);
 size_t dva_frf_lines_note(const dva_session *s, char *buf, size_t n);
 void dva_note_frf_lines(dva_session *s);
 void dva_out(dva_session *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

@@ -156,4 +156,62 @@ chi=$(awk -F, 'NR > 1 { print $7 }' n.csv | paste -d' ' sdof.txt - | awk 'BEGIN 
 	z = ($5 - hc) / hc / (e * $4); s += z * z; n++ } END { printf "%.3f", sqrt(s / n) }')
 t "noise of the coherence's size on H: the coupled |H|'s error over the band eps |R / (H + R)| has rms $chi over 1001 lines (1 expected)" \
 	'awk -v x="$chi" "BEGIN { exit !(x > 0.9 && x < 1.1) }"'
+
+# ---- sweep n, total-mu and robust on measured FRFs, against the modal model they came from: the
+# plate's FRFs at nodes 18 (the centre, mode 1's antinode, where mode 2 has its nodal line), 9, 17
+# on 0.05 Hz lines 20 .. 100 Hz; the modal model on the same grid. M_1 = rho h lx ly / 4 = 15.072 kg.
+plate_at() { # PTS LO DF NF
+	awk -v pts="$1" -v lo="$2" -v df="$3" -v nf="$4" 'BEGIN { pi = atan2(0, -1); lx = 1.2; ly = 0.8; h = 0.008; E = 210e9; nu = 0.3; rho = 7850; z = 0.02
+		D = E * h^3 / (12 * (1 - nu * nu)); M = rho * h * lx * ly / 4; np = split(pts, p, " ")
+		nj = 0
+		for (mm = 1; mm <= 20; mm++) for (nn = 1; nn <= 20; nn++) {
+			w = pi * pi * (mm * mm / lx^2 + nn * nn / ly^2) * sqrt(D / (rho * h))
+			if (w / (2 * pi) <= 400) { nj++; wj[nj] = w
+				for (a = 1; a <= np; a++) { i = (p[a] - 1) % 7; j = int((p[a] - 1) / 7)
+					ph[nj, a] = sin(mm * pi * i / 6) * sin(nn * pi * j / 4) } } }
+		printf "    -1\n   164\n         1SI                            2\n  1.0000000000000000D+00  1.0000000000000000D+00  1.0000000000000000D+00\n  2.7315000000000000D+02\n    -1\n"
+		id = 0
+		for (a = 1; a <= np; a++) for (b = a; b <= np; b++) { id++
+			printf "    -1\n    58\nplate H%d,%d\nNONE\nNONE\nNONE\nNONE\n", p[a], p[b]
+			printf "%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", 4, id, 1, 0, "NONE", p[a], 3, "NONE", p[b], 3
+			printf "%10d%10d%10d%13.5E%13.5E%13.5E\n", 6, nf, 1, lo, df, 0
+			printf "%10d%5d%5d%5d %-20s %-20s\n", 18, 0, 0, 0, "Frequency", "Hz"
+			printf "%10d%5d%5d%5d %-20s %-20s\n", 8, 1, 0, 0, "Displacement", "m"
+			printf "%10d%5d%5d%5d %-20s %-20s\n", 13, 0, 1, 0, "Force", "N"
+			printf "%10d%5d%5d%5d %-20s %-20s\n", 0, 0, 0, 0, "NONE", "NONE"
+			for (k = 0; k < nf; k++) { f = lo + df * k; w = 2 * pi * f; re = 0; im = 0
+				for (j = 1; j <= nj; j++) { ar = wj[j]^2 - w * w; ai = 2 * z * wj[j] * w; d = M * (ar * ar + ai * ai)
+					re += ph[j, a] * ph[j, b] * ar / d; im -= ph[j, a] * ph[j, b] * ai / d }
+				printf "%25.17E%25.17E%s", re, im, (k % 2 || k == nf - 1) ? "\n" : "" }
+			print "    -1" } }'
+}
+plate_at "18 9 17" 20 0.05 1601 >c.unv
+M='freq 20 100 step 0.05'
+"$DVA" --no-tui -c "load frf c.unv; input node 9; output node 18; set format csv; sweep n 1,2,3 node 18 total-mu 0.05" >sf.out 2>&1
+"$DVA" --no-tui -c "model plate $P; $M; input node 9; output node 18; set format csv; sweep n 1,2,3 mode 1 node 18 total-mu 0.05" >sm.out 2>&1
+me=$(sed -n 's/^note: the peak of H_18,18 at .* effective mass \([^ ]*\) kg.*an estimate$/\1/p' sf.out)
+worst=$(grep '^[123],18,' sf.out | cut -d, -f1,4 >a.txt; grep '^[123],18,' sm.out | cut -d, -f1,4 >b.txt
+	paste -d, a.txt b.txt | awk -F, '$1 == $3 { d = $2 / $4 - 1; if (d < 0) d = -d; if (d > w) w = d; n++ } END { printf "%.3g", n == 3 ? w : 1 }')
+t "sweep n 1,2,3 node 18 total-mu 0.05 on the FRFs: effective mass $me kg read from H_18,18 (M_1 15.072), the swept peaks within $worst of the modal model's sweep n mode 1" \
+	'awk -v m="$me" -v w="$worst" "BEGIN { exit !(m > 0 && (m / 15.072 - 1)^2 < 4e-6 && w < 2e-3) }" && grep -q "total mass 0.7542 kg is mu 0.05 of that effective mass" sf.out'
+a='input node 9; output node 18; dva add a node 18 mass 0.5 freq 42 zeta 0.1'
+"$DVA" --no-tui -c "load frf c.unv; $a; set format csv; optimize a total-mu 0.05 seed 2; dva list" >of.out 2>&1
+"$DVA" --no-tui -c "model plate $P; $M; $a; dva set a mode 1; set format csv; optimize a total-mu 0.05 seed 2; dva list" >om.out 2>&1
+mf=$(awk -F, '$1 == "a" && NF > 10 { print $3 }' of.out); mm=$(awk -F, '$1 == "a" && NF > 10 { print $3 }' om.out)
+t "optimize a total-mu 0.05 on the FRFs: mass $mf kg = 0.05 x the effective mass read ($me), within 0.2 % of the modal model's $mm (0.05 M_1)" \
+	'awk -v a="$mf" -v b="$mm" -v m="$me" "BEGIN { exit !(a > 0 && b > 0 && (a / (0.05 * m) - 1)^2 < 1e-6 && (a / b - 1)^2 < 4e-6 && (b / 0.7536 - 1)^2 < 1e-12) }"'
+r='robust dva-f 3% dva-zeta 20%; set format csv; set digits 15; robust check'
+"$DVA" --no-tui -c "load frf c.unv; $a; $r" >rf.out 2>&1
+"$DVA" --no-tui -c "model plate $P; $M; $a; $r" >rm.out 2>&1
+grep '^nominal,\|^worst_corner,\|^sample_mean,' rf.out >rf.txt
+grep '^nominal,\|^worst_corner,\|^sample_mean,' rm.out >rm.txt
+t "robust check (absorber tolerances) on the FRFs = on the modal model: nominal, worst corner and its name, sampled mean ($(cut -d, -f2 rf.txt | tr '\n' ' '))" \
+	'[ "$(wc -l <rf.txt)" = 3 ] && [ "$(cut -d, -f1,4- rf.txt)" = "$(cut -d, -f1,4- rm.txt)" ] && cut -d, -f2 rf.txt >v1.txt && cut -d, -f2 rm.txt >v2.txt && paste -d" " v1.txt v2.txt | awk "{ d = \$1 / \$2 - 1; if (d * d > 1e-20 || !(\$1 > 0)) bad = 1 } END { exit bad }"'
+"$DVA" --no-tui -c "load frf c.unv; $a; robust structure 2%; robust check" >rs.out 2>&1
+t "robust structure on the FRFs: refused, naming the command and why (no modes to scale)" \
+	'grep -q "robust check needs modes for a changed structure" rs.out'
+"$DVA" --no-tui -c "load frf c.unv; input node 9; output node 18; sweep n 1,2 total-mu 0.05" >n1.out 2>&1
+"$DVA" --no-tui -c "load frf c.unv; input node 9; output node 18; sweep n 1,2 mode 1 node 18" >n2.out 2>&1
+t "sweep n on the FRFs without node ID, or with mode J: refused, saying why" \
+	'grep -q "sweep n on measured FRFs needs node ID" n1.out && grep -q "sweep n needs modes for a mode number" n2.out'
 done_testing
