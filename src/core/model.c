@@ -491,15 +491,16 @@ dva_model *dva_model_plate(const dva_plate_spec *s, dva_err *e)
 			           e, "plate has no mode below %g Hz (the first is %g Hz)", s->fmax,
 			           c * (1 / (s->lx * s->lx) + 1 / (s->ly * s->ly)) / (2 * M_PI)),
 			       NULL;
+		/* with a count K as well, the first K modes have m, n <= K */
+		if (s->max_modes) {
+			am = fmin(am, (double)s->max_modes);
+			an = fmin(an, (double)s->max_modes);
+		}
 		if (am * an > 4e6)
 			return dva_err_set(e, "plate has too many modes below %g Hz", s->fmax),
 			       NULL;
 		mmax = (size_t)am;
 		nmax = (size_t)an;
-		if (s->max_modes) {
-			mmax = mmax < s->max_modes ? mmax : s->max_modes;
-			nmax = nmax < s->max_modes ? nmax : s->max_modes;
-		}
 	} else {
 		/* the first K modes lie inside a rectangle of A x B >= K index pairs
 		 * (A about sqrt(K lx / ly)), so below its corner's frequency: only the

@@ -149,7 +149,8 @@ static double objfun(unsigned n, const double *x, double *grad, void *data)
 {
 	job *j = data;
 	(void)n, (void)grad;
-	if (j->s->cancel && j->s->cancel(j->s->cancel_data)) {
+	if ((j->s->max_evals && j->nevals >= j->s->max_evals) ||
+	    (j->s->cancel && j->s->cancel(j->s->cancel_data))) {
 		j->stopped = 1;
 		if (j->opt)
 			nlopt_force_stop(j->opt);
@@ -274,7 +275,8 @@ static int node_pass(job *j)
 		for (size_t c = 0; c < nc; c++) {
 			if (c == keep || (s->allowed && !s->allowed[k * nc + c]))
 				continue;
-			if (s->cancel && s->cancel(s->cancel_data)) {
+			if ((s->max_evals && j->nevals >= s->max_evals) ||
+			    (s->cancel && s->cancel(s->cancel_data))) {
 				j->stopped = 1;
 				break;
 			}

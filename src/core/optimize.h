@@ -54,7 +54,9 @@ typedef struct dva_opt_spec {
 	 * candidates are the plan's. */
 	const dva_guard *guard;
 	unsigned long seed;
-	size_t budget; /* global-stage evaluations (0: 150 per variable) */
+	size_t budget;    /* global-stage evaluations (0: 150 per variable) */
+	size_t max_evals; /* evaluations in all, per start (0: no bound); reaching it stops
+	                     the run as cancel does: r->stopped, the best design so far */
 	int (*cancel)(
 	    void *data); /* polled at every evaluation; non-zero stops and keeps the best */
 	void *cancel_data;

@@ -111,11 +111,20 @@ int dva_mem_check(dva_err *e, const char *word, double bytes, const char *fmt, .
 	const char *why;
 	if (!dva_mem_limit(&lim, &why) || bytes <= lim)
 		return 0;
-	char sizes[256], nb[32], lb[32];
+	char sizes[256];
 	va_list ap;
 	va_start(ap, fmt);
 	vsnprintf(sizes, sizeof sizes, fmt, ap);
 	va_end(ap);
+	return dva_mem_refuse(e, word, bytes, lim, why, sizes);
+}
+
+int dva_mem_refuse(dva_err *e, const char *word, double bytes, double lim, const char *why,
+                   const char *sizes)
+{
+	if (bytes <= lim)
+		return 0;
+	char nb[32], lb[32];
 	dva_bytes_text(bytes, nb, sizeof nb);
 	dva_bytes_text(lim, lb, sizeof lb);
 	return dva_err_set(e, "%s: needs %s (%s); the limit is %s (%s)", word, nb, sizes, lb, why);

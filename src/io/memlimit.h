@@ -24,6 +24,10 @@ int dva_mem_limit(double *bytes, const char **why);
 int dva_mem_check(dva_err *e, const char *word, double bytes, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 
+/* The same against a limit of lim bytes from why (sizes already formatted). */
+int dva_mem_refuse(dva_err *e, const char *word, double bytes, double lim, const char *why,
+                   const char *sizes);
+
 /* bytes as "14.9 GiB", "480 MiB", "12 KiB" */
 void dva_bytes_text(double bytes, char *buf, size_t n);
 

@@ -673,6 +673,8 @@ static int exec_optimize(dva_ctx *c)
 	dva_opt_result r;
 	unsigned starts = (unsigned)dva_num(c, "starts", 2);
 	unsigned long won = o.seed;
+	if (s->confined)
+		o.max_evals = DVA_CONFINED_EVALS / starts;
 	/* the starts run on both cores: the second start costs no wall time */
 	if (dva_optimize_starts(&o, starts, 2, best, &r, &won, c->e)) {
 		dva_fail(c, NULL, "%s", c->e->msg);

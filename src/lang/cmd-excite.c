@@ -195,6 +195,10 @@ static int exec_freq(dva_ctx *c)
 	if (dva_grid_make(&g, &f, &nf, c->e))
 		return dva_fail(c, NULL, "%s", c->e->msg);
 	free(f);
+	if (c->s->confined && nf > DVA_CONFINED_GRID)
+		return dva_fail(c, NULL,
+		                "a confined session takes grids up to %d points (this is %zu)",
+		                DVA_CONFINED_GRID, nf);
 	c->s->grid = g;
 	return 0;
 }

@@ -101,6 +101,8 @@ static int exec_plate(dva_ctx *c)
 	    .max_modes = (size_t)dva_num(c, "modes", dva_has(c, "fmax") ? 0 : 20),
 	    .fmax = dva_num(c, "fmax", 0),
 	};
+	if (c->s->confined && !p.max_modes)
+		p.max_modes = DVA_CONFINED_INT;
 	int sup = dva_has(c, "support") || dva_has(c, "support-mass");
 	if (sup)
 		p.support_mass = dva_num(c, "support-mass", 1e6 * p.rho * p.h * p.lx * p.ly);

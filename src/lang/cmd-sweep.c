@@ -757,6 +757,11 @@ static int run_sweep(dva_ctx *c, sweep_kind kind)
 	                                       DVA_PLAN_MAXABS - k.most))
 		goto out;
 	size_t npts = k.nv;
+	if (s->confined && npts > DVA_CONFINED_POINTS) {
+		dva_fail(c, NULL, "a confined session sweeps up to %d points (this is %zu)",
+		         DVA_CONFINED_POINTS, npts);
+		goto out;
+	}
 	if (dva_has(c, "part") != dva_has(c, "of") || dva_has(c, "part") != dva_has(c, "to")) {
 		dva_fail(c,
 		         dva_has(c, "part") ? "part"
@@ -813,6 +818,8 @@ static int run_sweep(dva_ctx *c, sweep_kind kind)
 		goto out;
 	if (retune_of(c, &g, rt, &sp, guard))
 		goto out;
+	if (s->confined)
+		sp.opt.max_evals = DVA_CONFINED_EVALS / (npts ? npts : 1) + 1;
 	unsigned long sig = sweep_sig(c, def, &k, fixed, nfixed, band, full, rt);
 	if (k.part_m) {
 		/* this run's share: every M-th point from K, so that the parts of a

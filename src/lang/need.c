@@ -1,6 +1,7 @@
 /* Sizing a job before it allocates, named by the command that runs (need.h). */
 #include "need.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 
@@ -13,5 +14,11 @@ int dva_need(const dva_session *s, dva_err *e, double bytes, const char *fmt, ..
 	va_start(ap, fmt);
 	vsnprintf(sizes, sizeof sizes, fmt, ap);
 	va_end(ap);
-	return dva_mem_check(e, s && s->word ? s->word : "dva", bytes, "%s", sizes);
+	double lim = INFINITY;
+	const char *why = "";
+	if (!dva_mem_limit(&lim, &why))
+		lim = INFINITY;
+	if (s && s->confined && lim > DVA_CONFINED_MEM)
+		lim = DVA_CONFINED_MEM, why = "a confined session";
+	return dva_mem_refuse(e, s && s->word ? s->word : "dva", bytes, lim, why, sizes);
 }

@@ -1,8 +1,10 @@
 /* libFuzzer harness that runs each input as a script in a confined session:
  * the shell is off, every file argument must lie below a private temporary
  * directory (made the working directory, the search path and the state
- * directory), the work a command asks for is bounded (DVA_CONFINED_INT,
- * DVA_CONFINED_S), and gnuplot is out of reach (no PATH). Each input starts
+ * directory), the work a command asks for is bounded (integers, durations,
+ * and budgets of design evaluations, sweep points, grid points and memory:
+ * DVA_CONFINED_* in session.h, so that a timeout is a hang rather than a slow
+ * study), and gnuplot is out of reach (no PATH). Each input starts
  * from a fresh session and an empty directory. What it finds is kept as a
  * regression input under tests/fuzz/seed-exec and replayed by t-fuzz-exec. */
 #define _GNU_SOURCE

@@ -229,6 +229,25 @@ int main(void)
 	dva_opt_evaluate(p, &nom, 1, DVA_OBJ_PEAK, NULL, NULL, &wv, NULL, &e);
 	ok(wv == r.value && r.value <= r.start,
 	   "the kept design is the best so far (%.4f <= start %.4f)", r.value, r.start);
+
+	/* a bound on the evaluations stops the run the same way, at the same
+	 * place every time */
+	dva_opt_result r3;
+	dva_tuning b1, b2;
+	o.cancel = NULL, o.cancel_data = NULL, o.max_evals = 250;
+	rc = dva_optimize(&o, &b1, &r, &e);
+	ok(rc == 0 && r.stopped && r.nevals <= 252,
+	   "max_evals 250: stopped after %zu evaluations (the starting design and the final report "
+	   "beside them)",
+	   r.nevals);
+	dva_optimize(&o, &b2, &r3, &e);
+	dva_opt_evaluate(p, &b1, 1, DVA_OBJ_PEAK, NULL, NULL, &wv, NULL, &e);
+	ok(wv == r.value && r.value <= r.start && r3.value == r.value && b1.f == b2.f,
+	   "... keeping the best so far (%.4f <= start %.4f), the same on a second run", r.value,
+	   r.start);
+	o.max_evals = 100000;
+	rc = dva_optimize(&o, &b1, &r, &e);
+	ok(rc == 0 && !r.stopped, "a bound above what the run takes (%zu) stops nothing", r.nevals);
 	dva_plan_free(pr);
 	dva_plan_free(p);
 	return done_testing();
