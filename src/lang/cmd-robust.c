@@ -195,7 +195,7 @@ static int exec_robust(dva_ctx *c)
 		r.temp_coef = dva_num(c, "temp-coef", 0);
 	const dva_argval *t = dva_arg(c, "temp");
 	if (t && t->present) {
-		if (t->tok[0]->kind == TOK_WORD) {
+		if (t->n == 1 && t->tok[0]->kind == TOK_WORD && !strcmp(t->tok[0]->text, "none")) {
 			r.temp_on = 0;
 		} else {
 			if (t->n != 2 || t->tok[0]->kind != TOK_NUMBER ||
