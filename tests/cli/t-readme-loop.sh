@@ -3,14 +3,15 @@
 # written (dva on the PATH, the source tree's tests/ and share/ beside it);
 # the design it prints is the one the README carries to the FE model; the FE
 # model's prediction agrees with the one on the measured FRFs; with ccx, the
-# deck with the exported cards has the coupled modes dva predicts.
+# deck with the exported cards has the coupled modes dva predicts; step 4 on
+# interpolated lines, sweep n and comfort says what it rests on.
 src=${DVA_SRCDIR:-.}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
 mkdir bin && ln -s "$DVA" bin/dva && PATH=$tmp/bin:$PATH
 ln -s "$src/tests" tests && ln -s "$src/share" share
-echo "1..6"
+echo "1..7"
 n=0
 ok() { n=$((n + 1)); echo "ok $n - $1"; }
 nok() { n=$((n + 1)); echo "not ok $n - $1"; [ -f "$2" ] && sed 's/^/# /' "$2"; }
@@ -45,6 +46,14 @@ awk '{ fq[$1, ++k[$1]] = $2; h[$1, k[$1]] = $3 }
 		exit bad }' pk >cmp.log
 [ $? = 0 ] && [ -s absorber.inp ] && ok "step 2: the FE model's peaks within 3 % in frequency and height of the FRF design's" || nok "FE against FRF peaks" cmp.log
 cat cmp.log
+
+# step 4: interpolated lines said, the effective mass read, a sweep n row per count, the
+# comfort note with the share left out that the README quotes
+sh -e b4.sh >b4.out 2>&1 && [ "$(grep -c '^note: on 3401 lines interpolated between the 681 measured ones' b4.out)" = 2 ] &&
+	grep -q 'the peak of H_213,213 at .* effective mass .* an estimate (on the interpolated lines)' b4.out &&
+	[ "$(grep -c '^[12]   213 ' b4.out)" = 2 ] && grep -q 'outside the band it is taken as 0: 84.7 % of the wb-weighted input energy' b4.out &&
+	grep -q '84.7 % of the Wb-weighted input' "$src/README.md" &&
+	ok "step 4 runs and says what it rests on: interpolated lines, the effective mass, 84.7 % of the input left out" || nok "step 4" b4.out
 
 if command -v ccx >/dev/null 2>&1; then
 	sh -e b3.sh >b3.out 2>&1 && ok "step 3 runs: ccx on the deck with the cards, its modes loaded" || nok "step 3" b3.out
