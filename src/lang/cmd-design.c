@@ -759,7 +759,7 @@ static int exec_optimize(dva_ctx *c)
 		        1 + pct, r.worst, r.mean);
 	if (rmode >= 2)
 		report_robust(c, plan, &rob, best, n, fixed, nfixed, obj, &cf);
-	if (s->signal && s->signal->at_output == 0 && !m->frf) {
+	if (s->signal && s->signal->at_output == 0) {
 		double cb = dva_design_comfort_of(s, NULL, 0, NULL, 0);
 		double c0 = dva_design_comfort_of(s, init, n, fixed, nfixed),
 		       c1 = dva_design_comfort_of(s, best, n, fixed, nfixed);

@@ -749,7 +749,7 @@ static int run_sweep(dva_ctx *c, sweep_kind kind)
 	sweepctx k = {.c = c, .kind = kind, .lo = g.lo, .hi = g.hi};
 	for (size_t q = 0; q < DVA_PLAN_MAXABS; q++)
 		k.base.mode[q] = -1;
-	int want_comfort = s->signal && !s->signal->at_output && !s->model->frf;
+	int want_comfort = s->signal && !s->signal->at_output;
 	sweepview v = {.s = s, .c = c, .kind = def, .want_comfort = want_comfort};
 	dva_absorber fixed[DVA_PLAN_MAXABS];
 	size_t nfixed = 0;

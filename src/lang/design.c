@@ -260,11 +260,6 @@ void dva_design_report_outside(dva_ctx *c, const dva_dgrid *g, double margin,
 int dva_design_comfort_init(dva_ctx *c, dva_design_comfort *k)
 {
 	memset(k, 0, sizeof *k);
-	if (c->s->model && c->s->model->frf)
-		return dva_need_modes(
-		    c, "objective",
-		    "objective comfort (the response at the signal's frequencies; "
-		    "measured FRFs are known on their lines)");
 	const dva_signal *g = c->s->signal;
 	if (!g || g->at_output)
 		return dva_fail(c, "objective",
@@ -272,6 +267,13 @@ int dva_design_comfort_init(dva_ctx *c, dva_design_comfort *k)
 		                "FILE at input)");
 	if (dva_comfort_estimator(c->s, &k->est, c->e))
 		return dva_fail(c, "objective", "%s", c->e->msg);
+	const dva_frf *r = c->s->model ? c->s->model->frf : NULL;
+	if (r)
+		dva_out(
+		    c->s,
+		    "note: objective comfort on measured FRFs: the estimate integrates over the "
+		    "FRFs' lines, %.6g .. %.6g Hz; the input outside them is left out\n",
+		    r->f[0], r->f[r->nf - 1]);
 	k->have = 1;
 	return 0;
 }

@@ -92,6 +92,20 @@ EOT
 		'awk -v a="$fb" -v b="$mb" -v c="$fd" -v d="$md" -v x="$eb" -v y="$ed" "BEGIN { u = a / b - 1; v = c / d - 1; if (u < 0) u = -u; if (v < 0) v = -v
 			exit !(a > 0 && b > 0 && c > 0 && d > 0 && x > 0 && y > 0 && u <= x / 100 && v <= y / 100) }" && grep -q "left out" frf.out'
 done
+# optimize objective comfort and the sweeps' comfort column on the FRFs (0.5 Hz lines): the optimum's
+# comfort within 0.5 % of the modal model's optimum's (their estimates integrate over different grids)
+plate 0.5 800 >p.unv
+oc='signal synth shape band lo 2 hi 150 rms 1 duration 60 rate 512 seed 1; optimize a objective comfort seed 2; set format csv; set digits 9; comfort; sweep mu 0.02 for a retune none'
+"$DVA" --no-tui -c "load frf p.unv; $ab; $oc" >ocf.out 2>&1
+"$DVA" --no-tui -c "model plate $P; $ab; dva set a mode 1; $oc" >ocm.out 2>&1
+read xb xf <<EOT
+$(nmv ocf.out)
+EOT
+read yb ym <<EOT
+$(nmv ocm.out)
+EOT
+t "optimize a objective comfort on the FRFs: N_MV,z $xf against $ym at the modal model's optimum (bare $xb, $yb); the sweep's comfort column on the FRFs" \
+	'awk -v a="$xf" -v b="$ym" "BEGIN { d = a / b - 1; exit !(a > 0 && b > 0 && d * d < 2.5e-5) }" && grep -q "objective comfort on measured FRFs: the estimate integrates over the FRFs. lines" ocf.out && grep -q "^mu,.*,comfort" ocf.out && grep -q "^0.02,11," ocf.out'
 # a transmissibility of 1 (output at the input) known on 4 .. 60 Hz only: the a_w the FRFs carry
 # against the signal's own a_w says how much of the weighted input was left out, as stated
 awk 'BEGIN { print "freq_hz,H1_1_re,H1_1_im"; for (i = 0; i <= 560; i++) { f = 4 + i * 0.1; printf "%.10g,%.10g,%.10g\n", f, 1e-6 / (1 + f / 10), -1e-7 } }' >one.csv
