@@ -1180,7 +1180,8 @@ dva_model *dva_op2_load(const char *path, const char *path2, const dva_load_opts
 	unsigned char *buf = NULL;
 	size_t n = 0, cap = 0;
 	struct stat st;
-	if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+	int stream = fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode);
+	if (!stream && st.st_size > 0) {
 		/* the whole file in one allocation (one more byte to see its end) */
 		cap = (size_t)st.st_size + 1;
 		buf = malloc(cap);
@@ -1204,6 +1205,15 @@ dva_model *dva_op2_load(const char *path, const char *path2, const dva_load_opts
 		n += k;
 		if (k == 0)
 			break;
+		/* a stream (a device, a pipe) is read whole only once it starts as
+		 * an OP2 file does: /dev/zero is refused at once, not read until
+		 * memory runs out */
+		if (stream && n >= 16 && n - k < 16 && !dva_op2_sniff((const char *)buf, n)) {
+			free(buf);
+			fclose(fp);
+			dva_err_set(e, "%s: not an OP2 file (no header record at its start)", path);
+			return NULL;
+		}
 	}
 	int bad = ferror(fp);
 	fclose(fp);

@@ -25,10 +25,12 @@ mkdir sub
 rc=$?
 t "dva DIRECTORY: refused with non-zero status" '[ $rc -ne 0 ] && grep -q "sub: is a directory" out.txt'
 t "load model /dev/zero (by content)" 'try "load model /dev/zero" "/dev/zero: unknown model format"'
-for f in uff dva frd pch csv dvam; do
+for f in uff dva frd pch csv dvam op2; do
 	t "load model /dev/zero format $f: refused" 'try "load model /dev/zero format $f" "/dev/zero"'
 done
 t "load model /dev/urandom format uff" 'try "load model /dev/urandom format uff" "not a universal file"'
+t "load model /dev/zero format op2: refused at its start" 'try "load model /dev/zero format op2" "/dev/zero: not an OP2 file (no header record at its start)"'
+t "load model /dev/urandom format op2" 'try "load model /dev/urandom format op2" "not an OP2 file"'
 t "load model DIRECTORY" 'try "load model sub" "sub: is a directory"'
 t "load signal /dev/zero" 'try "load signal /dev/zero" "/dev/zero:1:1: binary data"'
 t "load signal /dev/zero format uff" 'try "load signal /dev/zero format uff" "not a universal file"'
