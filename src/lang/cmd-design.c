@@ -674,7 +674,7 @@ static int exec_optimize(dva_ctx *c)
 	unsigned starts = (unsigned)dva_num(c, "starts", 2);
 	unsigned long won = o.seed;
 	if (s->confined)
-		o.max_evals = DVA_CONFINED_EVALS / starts;
+		o.max_evals = dva_confined_evals(dva_plan_nf(plan), dva_plan_ns(plan), starts);
 	/* the starts run on both cores: the second start costs no wall time */
 	if (dva_optimize_starts(&o, starts, 2, best, &r, &won, c->e)) {
 		dva_fail(c, NULL, "%s", c->e->msg);

@@ -819,7 +819,7 @@ static int run_sweep(dva_ctx *c, sweep_kind kind)
 	if (retune_of(c, &g, rt, &sp, guard))
 		goto out;
 	if (s->confined)
-		sp.opt.max_evals = DVA_CONFINED_EVALS / (npts ? npts : 1) + 1;
+		sp.opt.max_evals = dva_confined_evals(dva_plan_nf(band), dva_plan_ns(band), npts);
 	unsigned long sig = sweep_sig(c, def, &k, fixed, nfixed, band, full, rt);
 	if (k.part_m) {
 		/* this run's share: every M-th point from K, so that the parts of a

@@ -156,6 +156,13 @@ void dva_emit_table_live(dva_session *s, const dva_table *t)
 		s->fe->table_live(s->fe, s, t);
 }
 
+size_t dva_confined_evals(size_t nf, size_t ns, size_t shares)
+{
+	double e = DVA_CONFINED_WORK /
+	           ((double)(nf ? nf : 1) * (double)(ns ? ns : 1) * (double)(shares ? shares : 1));
+	return e > DVA_CONFINED_EVALS ? (size_t)e : DVA_CONFINED_EVALS;
+}
+
 int dva_interrupted(const dva_session *s)
 {
 	return s->interrupt && *s->interrupt;

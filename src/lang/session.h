@@ -156,7 +156,7 @@ struct dva_session {
 	/* a sandboxed session (the execution fuzzer): file arguments are relative
 	 * paths below the working directory, and the work a command asks for is
 	 * bounded (integers at most DVA_CONFINED_INT, durations DVA_CONFINED_S,
-	 * and the budgets DVA_CONFINED_EVALS, _POINTS, _GRID, _MEM below) */
+	 * and the budgets DVA_CONFINED_WORK, _EVALS, _POINTS, _GRID, _MEM below) */
 	int confined;
 
 	/* signals (comfort) */
@@ -209,13 +209,20 @@ struct dva_session {
 #define DVA_CONFINED_INT 256
 #define DVA_CONFINED_S   60
 /* a confined session's work budgets: the design evaluations of one optimize
- * (its starts together) or one sweep (its points together), a sweep's
- * points, the grid's points and the memory a job may take (need.h), so that
- * every command ends within seconds and one that does not hangs */
-#define DVA_CONFINED_EVALS  4000
+ * (its starts together) or one sweep (its points together), counted as
+ * frequencies x scenarios evaluated (DVA_CONFINED_WORK, at least
+ * DVA_CONFINED_EVALS designs of their share), a sweep's points, the grid's
+ * points and the memory a job may take (need.h), so that every command ends
+ * within a second or so and one that does not hangs */
+#define DVA_CONFINED_WORK   2e5
+#define DVA_CONFINED_EVALS  20
 #define DVA_CONFINED_POINTS 400
 #define DVA_CONFINED_GRID   2000
 #define DVA_CONFINED_MEM    (64.0 * 1024 * 1024)
+/* The evaluations of one share of a confined budget over a plan of nf
+ * frequencies and ns scenarios split in `shares` (optimiser starts, sweep
+ * points). */
+size_t dva_confined_evals(size_t nf, size_t ns, size_t shares);
 dva_session *dva_session_new(dva_frontend *fe);
 void dva_session_free(dva_session *s);
 

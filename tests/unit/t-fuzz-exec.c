@@ -62,10 +62,12 @@ static void budgets(void)
 	const char *ev = strstr(out, "interrupted: best so far (");
 	unsigned long nev = ev ? strtoul(ev + strlen("interrupted: best so far ("), NULL, 10) : 0;
 	/* each start: its share, the starting design and the final report */
-	if (!ok(ev && nev > 0 && nev <= DVA_CONFINED_EVALS + 4 * 2,
-	        "optimize over 4 starts stops at the budget: %lu evaluations (unconfined: about "
-	        "16800)",
-	        nev))
+	/* the band's grid: 2000 points of the default grid in 24.5 .. 939 Hz */
+	size_t share = dva_confined_evals(2000, 1, 4);
+	if (!ok(ev && nev > 0 && nev <= 4 * (share + 2),
+	        "optimize over 4 starts stops at the budget: %lu evaluations, 4 x %zu and the "
+	        "reports (unconfined: about 16800)",
+	        nev, share))
 		diag("%s", out);
 	snprintf(script, sizeof script, "%ssweep map retune optimize\n", plate);
 	out = confined_run(script);
