@@ -96,7 +96,7 @@ int main(void)
 	double worst, over, lin;
 	compare(c1, f1, &worst, &over, &lin);
 	ok(worst < 1e-12,
-	   "one mode, lines 0.5 Hz apart (2.5 to a half-power band of 0.4 Hz) onto 0.01 Hz: "
+	   "one mode, lines 0.5 Hz apart (wider than the half-power band, 0.4 Hz) onto 0.01 Hz: "
 	   "the cubic in 1/H is exact (%.3g of the peak; a straight line through H: %.3g)",
 	   worst, lin);
 	ok(lin > 0.3, "a straight line through H cuts that peak by %.0f %%", 100 * lin);
