@@ -22,11 +22,4 @@ int dva_case_response(const dva_model *m, const dva_absorber *a, size_t na, cons
                       dva_solver solver, const double *f_hz, size_t nf, double complex *H,
                       dva_resp_watch *w, dva_err *e);
 
-typedef struct dva_case_plan dva_case_plan;
-dva_case_plan *dva_case_plan_new(const dva_model *m, const dva_excitation *x, const double *f_hz,
-                                 size_t nf, dva_err *e);
-int dva_case_plan_eval(dva_case_plan *p, const dva_absorber *a, size_t na, double complex *H,
-                       dva_err *e);
-void dva_case_plan_free(dva_case_plan *p);
-
 #endif

@@ -1,12 +1,32 @@
-/* A plan: the modal receptances between a fixed set of candidate attachment
- * nodes, the output and the inputs, precomputed over a frequency grid (and
- * over mistuned copies of the structure, every modal frequency scaled), so
- * that the response of any absorbers (dva_absorber, absorber.h: the one
- * absorber type) on those candidates costs O(nf N^3) instead of a modal sum
- * per evaluation. The optimiser, the sweeps and the placement map use it.
+/* The plan: the one engine for repeated coupled evaluations with the model,
+ * the excitation and the frequency grid fixed while the absorbers change. It
+ * keeps the modal receptances among candidate attachment nodes, the output
+ * and the inputs over the grid (and over mistuned copies of the structure,
+ * every modal frequency scaled, modal masses by factors: the scenarios of
+ * the robust design), so that
+ * the response of any absorbers (dva_absorber, absorber.h) on those nodes
+ * costs O(nf N^3) instead of a modal sum per evaluation. A load case keeps a
+ * column per input, weighted by c_b(w) at each frequency.
+ *
+ * Two ways to use it:
+ *  - built with fixed candidates (dva_plan_new with cand), then read-only:
+ *    dva_plan_response from several threads at once is safe. The optimiser,
+ *    the sweeps, the placement map and the out-of-band guard do this.
+ *  - grown on demand: dva_plan_eval adds the nodes and node pairs of the
+ *    absorbers it is given (cached up to dva_plan_set_cache bytes), as the
+ *    workbench's live curve does with absorbers anywhere. Growing changes the
+ *    plan: one thread at a time, and no dva_plan_response meanwhile. A plan
+ *    built without candidates answers dva_plan_response after its first
+ *    dva_plan_eval (which computes the rows among the points with the
+ *    absorbers' own, in one pass).
+ *
  * Coupling as in response.h: H_c = H_SS - H_SP (H_PP + diag R)^-1 H_PS with
- * R = dva_absorber_coupling. Immutable once built: evaluations from several
- * threads at once are safe. */
+ * R = dva_absorber_coupling. A lightly damped mode near its frequency
+ * (|d_j| <= 1e-3 M_j w_j^2, d_j = M_j (w_j^2 - w^2 + 2 i zeta_j w_j w); an
+ * undamped mode exactly on a grid point has d_j = 0) is kept out of the
+ * stored receptances at that frequency and carried as an explicit unknown, as
+ * the fast solver does: the coupled response there is exact and finite, and
+ * the bare one of an undamped mode on a grid point is infinite. */
 #ifndef DVA_PLAN_H
 #define DVA_PLAN_H
 
@@ -18,16 +38,17 @@
 #include "model.h"
 #include "response.h"
 
+/* The most acting absorbers dva_plan_response takes (dva_plan_eval: any). */
 #define DVA_PLAN_MAXABS 32
 
 typedef struct dva_plan dva_plan;
 
 typedef struct dva_plan_spec {
-	const dva_model *model;
-	const dva_excitation *x;
-	const double *f_hz; /* evaluation frequencies, Hz, all > 0 */
+	const dva_model *model;  /* must stay alive and unchanged while the plan lives */
+	const dva_excitation *x; /* copied */
+	const double *f_hz;      /* evaluation frequencies, Hz, all >= 0; copied */
 	size_t nf;
-	const size_t *cand; /* candidate node indices */
+	const size_t *cand; /* candidate node indices (none: grown by dva_plan_eval) */
 	size_t nc;
 	const double
 	    *scale; /* factors applied to every modal frequency, one per scenario; NULL: {1} */
@@ -59,9 +80,22 @@ size_t dva_plan_cand(const dva_plan *p, size_t node);
  * most DVA_PLAN_MAXABS of them, none: the bare structure) in scenario s, in
  * the excitation's kind, into H (nf). Every acting absorber's node must be a
  * candidate. Returns -1 when one is not, or when the coupled system is
- * singular. */
+ * singular. A bare undamped resonance on a grid point gives H = inf there. */
 int dva_plan_response(const dva_plan *p, size_t s, const dva_absorber *a, size_t n,
                       double complex *H);
+
+/* The workbench's evaluation: scenario 0 with any absorbers (checked; their
+ * nodes and pairs are added to the plan when missing), into H (nf); the same
+ * result as dva_response with the fast solver. Errors say why and where
+ * (a response that is not finite, a transmissibility whose inputs do not
+ * move); a bare undamped resonance gives H = inf, as dva_response does. */
+int dva_plan_eval(dva_plan *p, const dva_absorber *a, size_t na, double complex *H, dva_err *e);
+/* One frequency off the grid, for the plan's model and excitation. */
+int dva_plan_eval_at(const dva_plan *p, const dva_absorber *a, size_t na, double f_hz,
+                     double complex *H, dva_err *e);
+/* Bounds the memory of the rows dva_plan_eval adds (default 256 MiB): past it
+ * they are dropped and computed again when needed. */
+void dva_plan_set_cache(dva_plan *p, size_t bytes);
 
 /* Objectives over |H| at the plan's frequencies. */
 typedef enum dva_objective {

@@ -76,27 +76,28 @@ int dva_response_at(const dva_model *m, const dva_absorber *a, size_t na, const 
 /* Inputs within the model, distinct, 1..DVA_MAX_INPUTS of them; a known kind. */
 int dva_excitation_check(const dva_model *m, const dva_excitation *x, dva_err *e);
 
-/* A plan for repeated fast evaluations with the model, the excitation and the
- * frequencies fixed while the absorbers change (values, nodes, number). It
- * keeps the modal receptances of the grid and caches, per attachment node, its
- * receptance rows to the excitation points and, per pair of attachment nodes,
- * their mutual row; an evaluation then costs one small solve per frequency
- * (plus one dgemm for nodes not seen before). The model must stay alive and
- * unchanged while the plan lives; f_hz is copied. An evaluation updates the
- * caches: one plan serves one thread at a time. */
-typedef struct dva_resp_plan dva_resp_plan;
-dva_resp_plan *dva_resp_plan_new(const dva_model *m, const dva_excitation *x, const double *f_hz,
-                                 size_t nf, dva_err *e);
-/* H has the plan's nf values. Same result as dva_response with the fast solver. */
-int dva_resp_plan_eval(dva_resp_plan *p, const dva_absorber *a, size_t na, double complex *H,
-                       dva_err *e);
-/* One frequency off the grid, for the plan's model and excitation. */
-int dva_resp_plan_eval_at(dva_resp_plan *p, const dva_absorber *a, size_t na, double f_hz,
-                          double complex *H, dva_err *e);
-void dva_resp_plan_free(dva_resp_plan *p);
-/* Bounds the memory of the cached rows (default 256 MiB): past it the node
- * and pair rows are dropped and recomputed when needed again. */
-void dva_resp_plan_set_cache(dva_resp_plan *p, size_t bytes);
+/* A mode whose dynamic stiffness d_j = M_j (w_j^2 - w^2 + 2 i zeta_j w_j w)
+ * is tiny at a frequency, |d_j| <= DVA_SINGULAR_TOL M_j w_j^2 (an undamped
+ * mode exactly at its frequency: d_j = 0), is kept out of the receptance sums
+ * there and carried as an explicit unknown, by the fast solver and the plans
+ * (plan.h, the engine for repeated evaluations) alike. */
+#define DVA_SINGULAR_TOL 1e-3
+
+/* The modal receptances g_j(w) = 1 / (M_j (w_j^2 - w^2 + 2 i zeta_j w_j w))
+ * of J modes, real and imaginary parts apart, from wj2 = w_j^2,
+ * cj = 2 zeta_j w_j, im = 1 / M_j: a plain loop the compiler vectorises (the
+ * inner loop of every batch of receptance rows). */
+static inline void dva_modal_row(size_t J, double w, const double *restrict wj2,
+                                 const double *restrict cj, const double *restrict im,
+                                 double *restrict re, double *restrict ie)
+{
+	double w2 = w * w;
+	for (size_t j = 0; j < J; j++) {
+		double a = wj2[j] - w2, b = cj[j] * w, s = im[j] / (a * a + b * b);
+		re[j] = a * s;
+		ie[j] = -b * s;
+	}
+}
 
 /* Frequency grids. */
 typedef struct dva_grid {

@@ -6,11 +6,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../core/plan.h"
 #include "comfort-session.h"
 
 struct dva_live {
 	/* the curve over the session's grid */
-	dva_resp_plan *plan;
+	dva_plan *plan;
 	const dva_model *model;
 	unsigned long msig;
 	dva_excitation x; /* the plan keeps a pointer to it */
@@ -23,7 +24,7 @@ struct dva_live {
 	dva_comfort_est est;
 	int est_have;
 	unsigned long est_sig, cmsig;
-	dva_resp_plan *cplan;
+	dva_plan *cplan;
 	dva_excitation cx;
 	double *cf;
 	double complex *cH; /* bare, then with */
@@ -73,9 +74,17 @@ static unsigned long signal_sig(const dva_signal *g)
 	return h;
 }
 
+/* A plan grown as absorbers arrive (no candidates to start with). */
+static dva_plan *live_plan(const dva_model *m, const dva_excitation *x, const double *f, size_t nf,
+                           dva_err *e)
+{
+	dva_plan_spec ps = {.model = m, .x = x, .f_hz = f, .nf = nf};
+	return dva_plan_new(&ps, e);
+}
+
 static void curve_drop(dva_live *l)
 {
-	dva_resp_plan_free(l->plan);
+	dva_plan_free(l->plan);
 	l->plan = NULL;
 	l->model = NULL;
 	free(l->f);
@@ -92,7 +101,7 @@ static void comfort_drop(dva_live *l)
 		dva_psd_free(&l->est.psd);
 	l->est_have = 0;
 	l->est_sig = 0;
-	dva_resp_plan_free(l->cplan);
+	dva_plan_free(l->cplan);
 	l->cplan = NULL;
 	free(l->cf);
 	free(l->cH);
@@ -209,11 +218,11 @@ int dva_live_curves(dva_session *s, const double **f, size_t *nf, const double c
 		if (dva_session_freqs(s, &l->f, &l->nf, e) < 0)
 			return -1;
 		l->x = x;
-		l->plan = dva_resp_plan_new(s->model, &l->x, l->f, l->nf, e);
+		l->plan = live_plan(s->model, &l->x, l->f, l->nf, e);
 		l->bare = malloc((l->nf ? l->nf : 1) * sizeof *l->bare);
 		l->with = malloc((l->nf ? l->nf : 1) * sizeof *l->with);
 		if (!l->plan || !l->bare || !l->with ||
-		    dva_resp_plan_eval(l->plan, NULL, 0, l->bare, e) < 0) {
+		    dva_plan_eval(l->plan, NULL, 0, l->bare, e) < 0) {
 			curve_drop(l);
 			return -1;
 		}
@@ -222,7 +231,7 @@ int dva_live_curves(dva_session *s, const double **f, size_t *nf, const double c
 		l->grid = s->grid;
 	}
 	size_t non = active(s);
-	if (non && dva_resp_plan_eval(l->plan, s->abs, s->na, l->with, e) < 0)
+	if (non && dva_plan_eval(l->plan, s->abs, s->na, l->with, e) < 0)
 		return -1;
 	*f = l->f;
 	*nf = l->nf;
@@ -256,7 +265,7 @@ void dva_live_comfort(dva_session *s, double *bare, double *with)
 	if (dva_comfort_excitation(s, &x, &e) < 0)
 		return;
 	if (!l->cplan || l->cmsig != ms || memcmp(&x, &l->cx, sizeof x)) {
-		dva_resp_plan_free(l->cplan);
+		dva_plan_free(l->cplan);
 		l->cplan = NULL;
 		free(l->cf);
 		free(l->cH);
@@ -268,9 +277,9 @@ void dva_live_comfort(dva_session *s, double *bare, double *with)
 		if (!l->cH)
 			return;
 		l->cx = x;
-		l->cplan = dva_resp_plan_new(s->model, &l->cx, l->cf, l->cnf, &e);
-		if (!l->cplan || dva_resp_plan_eval(l->cplan, NULL, 0, l->cH, &e) < 0) {
-			dva_resp_plan_free(l->cplan);
+		l->cplan = live_plan(s->model, &l->cx, l->cf, l->cnf, &e);
+		if (!l->cplan || dva_plan_eval(l->cplan, NULL, 0, l->cH, &e) < 0) {
+			dva_plan_free(l->cplan);
 			l->cplan = NULL;
 			return;
 		}
@@ -279,7 +288,7 @@ void dva_live_comfort(dva_session *s, double *bare, double *with)
 	double v;
 	if (dva_comfort_objective(&l->est, l->cf, l->cH, l->cnf, &v, &e) == 0)
 		*bare = v;
-	if (active(s) && dva_resp_plan_eval(l->cplan, s->abs, s->na, l->cH + l->cnf, &e) == 0 &&
+	if (active(s) && dva_plan_eval(l->cplan, s->abs, s->na, l->cH + l->cnf, &e) == 0 &&
 	    dva_comfort_objective(&l->est, l->cf, l->cH + l->cnf, l->cnf, &v, &e) == 0)
 		*with = v;
 }

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "core/plan.h"
 #include "core/response.h"
 #include "core/tuning.h"
 #include "plates.h"
@@ -85,10 +86,10 @@ int main(void)
 	bench_absorbers(m, a, 8);
 	dva_excitation x = bench_excitation(m);
 	double t0 = bench_now();
-	dva_resp_plan *p = dva_resp_plan_new(m, &x, f, nf, &e);
+	dva_plan *p = dva_plan_new(&(dva_plan_spec){.model = m, .x = &x, .f_hz = f, .nf = nf}, &e);
 	double tnew = bench_now() - t0;
 	t0 = bench_now();
-	if (!p || dva_resp_plan_eval(p, a, 8, H, &e)) {
+	if (!p || dva_plan_eval(p, a, 8, H, &e)) {
 		fprintf(stderr, "bench: %s\n", e.msg);
 		return 1;
 	}
@@ -98,7 +99,7 @@ int main(void)
 	double fa = dva_absorber_freq(&a[0]);
 	while (bench_now() - t0 < 0.5 || reps < 10) {
 		dva_absorber_set_tuning(&a[0], fa * (1 + 0.001 * (reps % 20)), 0.05);
-		dva_resp_plan_eval(p, a, 8, H, &e);
+		dva_plan_eval(p, a, 8, H, &e);
 		reps++;
 	}
 	double tnudge = (bench_now() - t0) / reps;
@@ -107,7 +108,7 @@ int main(void)
 	t0 = bench_now();
 	while (bench_now() - t0 < 0.3 || moves < 5) {
 		a[1].node = (a[1].node + 13) % m->nn;
-		dva_resp_plan_eval(p, a, 8, H, &e);
+		dva_plan_eval(p, a, 8, H, &e);
 		moves++;
 	}
 	double tmove = (bench_now() - t0) / moves;
@@ -125,7 +126,7 @@ int main(void)
 	       "eval after moving one absorber to a new node %.3f ms\n",
 	       J, 1e3 * tnew, 1e3 * tfirst, 1e3 * tnudge, reps, 1e3 * tmove);
 	printf("one frequency (dva_response_at, fast, J %zu, N 8): %.1f us\n", J, 1e6 * tone);
-	dva_resp_plan_free(p);
+	dva_plan_free(p);
 	dva_model_free(m);
 	free(f);
 	free(H);

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "core/loadcase.h"
+#include "core/plan.h"
 #include "tap.h"
 
 enum { N = 4 };
@@ -148,15 +149,16 @@ int main(void)
 			}
 			/* the plan (the optimiser's and the workbench's path) */
 			double complex Hp[7], Hd[7];
-			dva_resp_plan *p = dva_resp_plan_new(m, &x, f, nf, &e);
-			int rc = !p || dva_resp_plan_eval(p, &a, 1, Hp, &e) ||
+			dva_plan *p = dva_plan_new(
+			    &(dva_plan_spec){.model = m, .x = &x, .f_hz = f, .nf = nf}, &e);
+			int rc = !p || dva_plan_eval(p, &a, 1, Hp, &e) ||
 			         dva_response(m, &a, 1, &x, DVA_SOLVER_FAST, f, nf, Hd, &e);
 			double worst = rc ? INFINITY : 0;
 			for (size_t i = 0; i < nf && !rc; i++)
 				worst = fmax(worst, cabs(Hp[i] - Hd[i]) / cabs(Hd[i]));
 			ok(worst < 1e-13,
 			   "plan with the load case agrees with the direct path (%.3g)", worst);
-			dva_resp_plan_free(p);
+			dva_plan_free(p);
 		}
 	/* in phase, unit scale: the engine's own motion path (inputs as constraints) */
 	dva_excitation y = x;

@@ -92,8 +92,8 @@ int main(void)
 		double a = dva_sdof_amp(f[i] * 2 * M_PI, 0, 1, &mu, &fa, &za);
 		maxerr = fmax(maxerr, fabs(cabs(H[i]) - a) / a);
 	}
-	/* 1e-6: the plan evaluates a hair above the undamped mode when a grid point falls on it */
-	ok(maxerr < 1e-6, "plan response equals the 2-DOF closed form (max rel err %.2e)", maxerr);
+	/* a grid point falls on the undamped mode: carried explicitly, exact there too */
+	ok(maxerr < 1e-12, "plan response equals the 2-DOF closed form (max rel err %.2e)", maxerr);
 
 	dva_tuning out[8], out2[8];
 	dva_opt_result r, r2;

@@ -11,6 +11,106 @@
 #include "core/response.h"
 #include "tap.h"
 
+/* The grounded primary (m1, k1 = m1 w1^2, undamped) with an absorber (m2, k2,
+ * c2) under a unit force on the primary, by hand: x1 = (z2 - w^2 m2) / det,
+ * det = (k1 + z2 - w^2 m1)(z2 - w^2 m2) - z2^2, z2 = k2 + i w c2. */
+static double complex two_mass(double w, double m1, double k1, const dva_absorber *a)
+{
+	double complex z2 = CMPLX(a->k, w * a->c), t = z2 - w * w * a->m;
+	return t / ((k1 + z2 - w * w * m1) * t - z2 * z2);
+}
+
+/* An undamped primary with a grid point exactly on its mode (and, in a
+ * mistuned scenario, on the scaled mode): the coupled response there is
+ * finite and equals the two-mass solution; the bare one is infinite on the
+ * mode. The design plan (fixed candidates) and the grown plan alike; and the
+ * support model under its prescribed motion, on the free-free elastic mode. */
+static void undamped_on_grid(void)
+{
+	dva_err e;
+	dva_model *m = dva_model_sdof(10, 100, 0, &e);
+	enum { NF = 8001 };
+	static double f[NF];
+	static double complex H[NF], B[NF], G[NF];
+	for (int i = 0; i < NF; i++)
+		f[i] = 6 + 8.0 * i / (NF - 1); /* f[4000] = 10 Hz, f[4500] = 10.5 Hz */
+	dva_absorber a = {.node = 0, .m = 5, .on = 1, .mode = -1};
+	dva_absorber_set_tuning(&a, 10 / 1.05, 0.13);
+	dva_excitation x = {.nin = 1, .in = {0}, .out = 0, .kind = DVA_RECEPTANCE};
+	size_t cand = 0;
+	double sc[2] = {1, 1.05};
+	dva_plan_spec ps = {
+	    .model = m, .x = &x, .f_hz = f, .nf = NF, .cand = &cand, .nc = 1, .scale = sc, .ns = 2};
+	dva_plan *p = dva_plan_new(&ps, &e);
+	dva_plan_spec gs = {.model = m, .x = &x, .f_hz = f, .nf = NF};
+	dva_plan *g = dva_plan_new(&gs, &e);
+	int rc = !p || !g || dva_plan_response(p, 0, &a, 1, H) ||
+	         dva_plan_response(p, 0, NULL, 0, B) || dva_plan_eval(g, &a, 1, G, &e);
+	double err = 0, errg = 0, errb = 0;
+	for (int i = 0; i < NF && !rc; i++) {
+		double w = 2 * M_PI * f[i], w1 = 2 * M_PI * 10;
+		double complex ex = two_mass(w, 100, 100 * w1 * w1, &a);
+		err = fmax(err, cabs(H[i] - ex) / cabs(ex));
+		errg = fmax(errg, cabs(G[i] - ex) / cabs(ex));
+		if (i != 4000)
+			errb = fmax(errb, cabs(B[i] - 1 / (100 * (w1 * w1 - w * w))) *
+			                      fabs(100 * (w1 * w1 - w * w)));
+	}
+	ok(!rc && err < 1e-12 && errg < 1e-12,
+	   "undamped primary, 10 Hz on the grid: design plan %.1e, grown plan %.1e off the "
+	   "two-mass "
+	   "solution (at 10 Hz: |H| %.6g, exact %.6g)",
+	   err, errg, rc ? 0 : cabs(H[4000]),
+	   cabs(two_mass(2 * M_PI * 10, 100, 100 * pow(2 * M_PI * 10, 2), &a)));
+	ok(!rc && isinf(creal(B[4000])) && errb < 1e-12,
+	   "bare: infinite on the mode, 1 / (k - w^2 m) elsewhere (%.1e)", errb);
+	/* the mistuned copy: primary at 10.5 Hz, on the grid too */
+	rc = !p || dva_plan_response(p, 1, &a, 1, H);
+	err = 0;
+	for (int i = 0; i < NF && !rc; i++) {
+		double w = 2 * M_PI * f[i], w1 = 2 * M_PI * 10.5;
+		double complex ex = two_mass(w, 100, 100 * w1 * w1, &a);
+		err = fmax(err, cabs(H[i] - ex) / cabs(ex));
+	}
+	ok(!rc && err < 1e-11, "scenario 1.05: primary at 10.5 Hz on the grid, %.1e off", err);
+	dva_plan_free(p), dva_plan_free(g);
+	dva_model_free(m);
+
+	/* base excitation: the support's motion prescribed, a grid point on the free
+	 * modes' elastic frequency and on the grounded one (10 Hz) */
+	m = dva_model_sdof_support(10, 100, 0, 400, &e);
+	double fe = m->freq[1];
+	double f2[5] = {9, 10, 11, fe, 13};
+	dva_excitation y = {
+	    .nin = 1, .in = {0}, .out = 1, .motion = 1, .kind = DVA_TRANSMISSIBILITY};
+	dva_absorber b = a;
+	b.node = 1;
+	size_t c1 = 1;
+	dva_plan_spec ys = {.model = m, .x = &y, .f_hz = f2, .nf = 5, .cand = &c1, .nc = 1};
+	p = dva_plan_new(&ys, &e);
+	ys.nc = 0;
+	g = dva_plan_new(&ys, &e);
+	double complex Hs[5], Gs[5], Rs[5];
+	rc = !p || !g || dva_plan_response(p, 0, &b, 1, Hs) || dva_plan_eval(g, &b, 1, Gs, &e) ||
+	     dva_response(m, &b, 1, &y, DVA_SOLVER_FULL, f2, 5, Rs, &e);
+	err = 0;
+	for (int i = 0; i < 5 && !rc; i++) {
+		/* x1 / xb = k1 / (k1 - w^2 m1 + Za), Za the absorber's dynamic stiffness */
+		double w = 2 * M_PI * f2[i], k1 = 100 * pow(2 * M_PI * 10, 2);
+		double complex z2 = CMPLX(b.k, w * b.c),
+		               za = -w * w * b.m * z2 / (z2 - w * w * b.m);
+		double complex ex = k1 / (k1 - w * w * 100 + za);
+		err = fmax(err, fmax(cabs(Hs[i] - ex), fmax(cabs(Gs[i] - ex), cabs(Rs[i] - ex))) /
+		                    cabs(ex));
+	}
+	ok(!rc && err < 1e-11,
+	   "support motion, undamped, grid points on %.4g Hz (free-free) and 10 Hz: plans and the "
+	   "full solver %.1e off the base-excited closed form%s%s",
+	   fe, err, rc ? ": " : "", rc ? e.msg : "");
+	dva_plan_free(p), dva_plan_free(g);
+	dva_model_free(m);
+}
+
 int main(void)
 {
 	dva_err e;
@@ -100,5 +200,6 @@ int main(void)
 	}
 	dva_plan_free(p);
 	beam_free(m);
+	undamped_on_grid();
 	return done_testing();
 }

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/plan.h"
 #include "core/response.h"
 #include "tap.h"
 
@@ -564,13 +565,14 @@ static void test_plan(void)
 		dva_excitation x;
 		random_excitation(m, &x, motion, DVA_TRANSMISSIBILITY);
 		dva_excitation xp = x; /* the plan keeps its own copy: spoil this one */
-		dva_resp_plan *p = dva_resp_plan_new(m, &xp, f, 300, &e);
+		dva_plan *p =
+		    dva_plan_new(&(dva_plan_spec){.model = m, .x = &xp, .f_hz = f, .nf = 300}, &e);
 		memset(&xp, 0xff, sizeof xp);
 		if (!ok(p != NULL, "plan created (%s input)", motion ? "motion" : "force"))
 			continue;
 		if (motion)
-			dva_resp_plan_set_cache(
-			    p, 40000); /* a few rows: flushes every few evaluations */
+			dva_plan_set_cache(p,
+			                   40000); /* a few rows: flushes every few evaluations */
 		double worst = 0;
 		int rc = 0;
 		for (int it = 0; it < 30 && !rc; it++) {
@@ -580,14 +582,14 @@ static void test_plan(void)
 				a[n] = absorber(irand(m->nn), 0.01 + urand(), 2 + 200 * urand(),
 				                0.2 * urand());
 			double complex H1[300], H2[300];
-			rc |= dva_resp_plan_eval(p, a, N, H1, &e);
+			rc |= dva_plan_eval(p, a, N, H1, &e);
 			rc |= dva_response(m, a, N, &x, DVA_SOLVER_FAST, f, 300, H2, &e);
 			for (int i = 0; i < 300 && !rc; i++) {
 				double d = relerr(H1[i], H2[i]);
 				worst = d > worst ? d : worst;
 			}
 			double complex h;
-			rc |= dva_resp_plan_eval_at(p, a, N, f[it * 7], &h, &e);
+			rc |= dva_plan_eval_at(p, a, N, f[it * 7], &h, &e);
 			if (!rc) {
 				double d = relerr(h, H2[it * 7]);
 				worst = d > worst ? d : worst;
@@ -597,7 +599,7 @@ static void test_plan(void)
 		   "plan vs dva_response over 30 changing absorber sets (%s input%s): %.1e %s",
 		   motion ? "motion" : "force", motion ? ", tiny cache" : "", worst,
 		   rc ? e.msg : "");
-		dva_resp_plan_free(p);
+		dva_plan_free(p);
 	}
 	dva_model_free(m);
 }

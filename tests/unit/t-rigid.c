@@ -11,6 +11,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "core/plan.h"
 #include "core/response.h"
 #include "core/tuning.h"
 #include "io/io.h"
@@ -188,8 +189,9 @@ static void test_two_mass(void)
 			}
 		/* the plan (the optimiser's path) on the same model */
 		x = (dva_excitation){.nin = 1, .in = {0}, .out = 1, .kind = DVA_ACCELERANCE};
-		dva_resp_plan *p = dva_resp_plan_new(m, &x, f, nf, &e);
-		int rc = !p || dva_resp_plan_eval(p, &a, with ? 1 : 0, H, &e);
+		dva_plan *p =
+		    dva_plan_new(&(dva_plan_spec){.model = m, .x = &x, .f_hz = f, .nf = nf}, &e);
+		int rc = !p || dva_plan_eval(p, &a, with ? 1 : 0, H, &e);
 		double worst = rc ? INFINITY : 0;
 		for (size_t i = 0; i < nf && !rc; i++) {
 			double w = 2 * M_PI * f[i];
@@ -199,7 +201,7 @@ static void test_two_mass(void)
 		}
 		ok(worst < 1e-10, "plan, accelerance, %s: worst relative error %.3g",
 		   with ? "absorber" : "bare", worst);
-		dva_resp_plan_free(p);
+		dva_plan_free(p);
 	}
 	/* what has no meaning: tuning to the rigid mode, folding it as static */
 	dva_absorber t = absorber(1, 5, 10, 0.1);
@@ -447,14 +449,14 @@ static void test_resid_damping(void)
 		   sv ? "full" : "fast", t->nm, ND, e0, eb);
 	}
 	/* the plan (optimiser, workbench) carries it too */
-	dva_resp_plan *p = dva_resp_plan_new(t, &x, f, 4, &e);
+	dva_plan *p = dva_plan_new(&(dva_plan_spec){.model = t, .x = &x, .f_hz = f, .nf = 4}, &e);
 	double complex Hp[4];
-	rc = !p || dva_resp_plan_eval(p, &a, 1, Hp, &e);
+	rc = !p || dva_plan_eval(p, &a, 1, Hp, &e);
 	double d = 0;
 	for (int i = 0; i < 4 && !rc; i++)
 		d = fmax(d, cabs(Hp[i] - Hb[0][i]) / cabs(Hb[0][i]));
 	ok(!rc && d < 1e-12, "plan with residual damping = the fast solver (%.3g)", d);
-	dva_resp_plan_free(p);
+	dva_plan_free(p);
 	dva_model_free(m);
 	dva_model_free(t);
 }
