@@ -16,6 +16,7 @@ typedef struct dva_signal {
 	char axis[DVA_MAX_AXES];     /* 'x', 'y' or 'z' per axis */
 	char name[DVA_MAX_AXES][64]; /* column or channel name */
 	int at_output;               /* 0: measured at the input nodes, 1: at the output */
+	int at_inputs; /* with at_output 0: one floor channel per input node, in order */
 	char source[512];
 	int refs;       /* owners in the session layer; the core ignores it */
 	char cmd[1024]; /* the command that made it, for save session ("" when unknown) */

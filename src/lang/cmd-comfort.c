@@ -30,7 +30,8 @@ static size_t split_list(const char *s, char (*w)[64], size_t max)
 	return n;
 }
 
-/* Checks a new signal: every channel long enough, finite, distinct axes per place. */
+/* Checks a new signal: every channel long enough, finite, distinct axes per
+ * place (at inputs the floor channels along one axis are the inputs'). */
 static int check_signal(dva_ctx *c, const dva_signal *g, const char *key)
 {
 	for (size_t k = 0; k < g->naxes; k++) {
@@ -41,7 +42,8 @@ static int check_signal(dva_ctx *c, const dva_signal *g, const char *key)
 			return dva_fail(c, key, "%s", c->e->msg);
 		for (size_t q = 0; q < k; q++)
 			if (g->axis[q] == g->axis[k] &&
-			    dva_signal_place(g, q) == dva_signal_place(g, k))
+			    dva_signal_place(g, q) == dva_signal_place(g, k) &&
+			    !(g->at_inputs && dva_signal_place(g, k) == 'P'))
 				return dva_fail(c, key,
 				                "%s: channels %zu (%s) and %zu (%s) are both axis "
 				                "%c at the same place: give "
@@ -77,7 +79,9 @@ static void signal_summary(dva_session *s, const char *verb)
 	}
 	dva_out(s, "%s %s: %zu channel%s (%s), %.6g Hz, %.6g s, at %s\n", verb, g->source, g->naxes,
 	        g->naxes == 1 ? "" : "s", axes, g->rate, (double)g->n / g->rate,
-	        g->at_output ? "output" : "input");
+	        g->at_output   ? "output"
+	        : g->at_inputs ? "inputs (a channel per input node)"
+	                       : "input");
 }
 
 /* Warns about each channel whose mean is large against its rms about the mean
@@ -190,6 +194,7 @@ static int exec_load_signal(dva_ctx *c)
 	dva_signal *g = dva_io_load_signal(path, &o, c->e);
 	if (!g)
 		return dva_fail(c, "file", "%s", c->e->msg);
+	g->at_inputs = !strcmp(dva_str(c, "at", "input"), "inputs");
 	if (na && na != g->naxes) {
 		size_t n = g->naxes;
 		dva_signal_free(g);
@@ -216,7 +221,7 @@ static const dva_argspec load_signal_args[] = {
      .flags = ARG_EXCL_LO,
      .meta = "HZ"},
     {.key = "axis", .type = ARG_WORD, .meta = "z|y|x|r[,...]"},
-    {.key = "at", .type = ARG_CHOICE, .choices = "input|output"},
+    {.key = "at", .type = ARG_CHOICE, .choices = "input|output|inputs"},
     {.key = "format", .type = ARG_CHOICE, .choices = "csv|wav|uff"},
     {.key = "scale",
      .type = ARG_NUM,
@@ -242,7 +247,11 @@ const dva_cmd_entry cmd_load_signal_entry = {
         "is a roll velocity in rad/s ([deg/s] converts), for `comfort pct`.\n"
         "at input (default): measured at the input nodes (the air springs); `comfort` carries it\n"
         "through the model to the output node, without and with the absorbers. at output:\n"
-        "measured on the floor, evaluated as it is.\n"
+        "measured on the floor, evaluated as it is. at inputs: one floor channel along the\n"
+        "model's axis per input node, in the order of 'input node ... motion' (the four air\n"
+        "springs measured each on its own): `comfort` carries each channel through its own\n"
+        "transmissibility, that input moving and the others held, and sums them, so the\n"
+        "channels' own phases and partial correlation are kept.\n"
         "scale K multiplies every sample (a WAV file holds +-1 at full scale: K is m/s^2 there).\n"
         "WAV needs dva built with libsndfile; UFF takes the time series of datasets 58/58b.",
     .args = load_signal_args,
@@ -293,7 +302,10 @@ static int exec_signal(dva_ctx *c)
 	const dva_signal *g = c->s->signal;
 	char title[600];
 	snprintf(title, sizeof title, "signal %s: %.6g Hz, %zu samples (%.6g s), at %s", g->source,
-	         g->rate, g->n, (double)g->n / g->rate, g->at_output ? "output" : "input");
+	         g->rate, g->n, (double)g->n / g->rate,
+	         g->at_output   ? "output"
+	         : g->at_inputs ? "inputs"
+	                        : "input");
 	static const char *const head[] = {"channel", "name", "place", "axis",
 	                                   "rms",     "peak", "mean"};
 	dva_table *t = dva_table_new(title, 7, head);
@@ -1248,9 +1260,10 @@ static int exec_comfort(dva_ctx *c)
 			dva_comfort_excitation(s, &x, c->e);
 		if (two)
 			snprintf(title, sizeof title,
-			         "comfort (%s) at output node %ld from %s at the input, %zu "
+			         "comfort (%s) at output node %ld from %s at the input%s, %zu "
 			         "absorber%s on",
-			         method, s->model->nodes[x.out].label, g->source, non,
+			         method, s->model->nodes[x.out].label, g->source,
+			         g->at_inputs ? "s (a channel per input node)" : "", non,
 			         non == 1 ? "" : "s");
 		else
 			snprintf(title, sizeof title, "comfort (%s) of %s, measured at the output",
@@ -1298,7 +1311,7 @@ static int exec_comfort(dva_ctx *c)
 			           : "through the model only the vertical floor axis is known; ",
 			        nv == 2 ? "50th and 95th percentiles" : "95th percentile", id.m,
 			        (double)id.m / g->rate);
-		size_t used = nv == 1 ? 4 : nv == 2 ? 3 : 1;
+		size_t used = nv == 1 ? 4 : nv == 2 ? 3 : g->at_inputs ? x.nin : 1;
 		if (!rc && two && g->naxes > used && nv)
 			dva_out(s,
 			        "note: %zu of the signal's %zu channels are not among the index's "

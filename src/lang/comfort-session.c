@@ -93,6 +93,78 @@ static int vertical(const dva_session *s, long *ch, dva_err *e)
 	return 0;
 }
 
+/* A signal at inputs: the floor channels along the model's axis, in their
+ * order, one per input node (channel k drives input k). Checked against the
+ * excitation here, where the channels meet the inputs, since either may be
+ * set first. */
+static int input_channels(const dva_session *s, const dva_excitation *x, long *ch, dva_err *e)
+{
+	const dva_signal *g = s->signal;
+	char ax = s->model->dof;
+	size_t n = 0;
+	for (size_t k = 0; k < g->naxes && n <= DVA_MAX_INPUTS; k++)
+		if (g->axis[k] == ax && dva_signal_place(g, k) == 'P') {
+			if (n < DVA_MAX_INPUTS)
+				ch[n] = (long)k;
+			n++;
+		}
+	if (!s->motion)
+		return dva_err_set(e, "a signal at inputs gives each input node's measured "
+		                      "motion: set the inputs with 'input node ID,... motion'");
+	if (s->lc)
+		return dva_err_set(e, "a signal at inputs carries each input's own motion, "
+		                      "delays included: the load case's scale and delay would "
+		                      "count twice ('input node ID,... motion' without them)");
+	if (n != x->nin)
+		return dva_err_set(e,
+		                   "the signal at inputs has %zu floor channel%s along %c for %zu "
+		                   "input node%s: one channel per input node, in the order of "
+		                   "'input node'",
+		                   n, n == 1 ? "" : "s", ax, x->nin, x->nin == 1 ? "" : "s");
+	return 0;
+}
+
+/* y = sum over the inputs b of the response to channel ch[b] alone, input b
+ * moving and the others held (x_o = sum_b T_ob x_b by superposition; T_ob is
+ * the load case with scale e_b): tf reads the excitation through xc. */
+static int carry_each(const dva_session *s, dva_excitation *xc, const long *ch, dva_tf_fn tf,
+                      void *data, double *y, dva_xfer_info *info, dva_err *e)
+{
+	const dva_signal *g = s->signal;
+	size_t nin = xc->nin;
+	double *one = malloc(g->n * sizeof *one);
+	if (!one)
+		return dva_err_set(e, "out of memory for %zu samples", g->n);
+	memset(y, 0, g->n * sizeof *y);
+	if (info)
+		memset(info, 0, sizeof *info);
+	xc->cased = 1;
+	int rc = 0;
+	for (size_t b = 0; b < nin && !rc; b++) {
+		for (size_t q = 0; q < nin; q++) {
+			xc->scale[q] = q == b;
+			xc->delay[q] = 0;
+		}
+		dva_xfer t;
+		dva_xfer_info ib;
+		dva_xfer_init(&t, g->data + (size_t)ch[b] * g->n, g->n, g->rate);
+		rc = dva_xfer_apply(&t, tf, data, one, &ib, e);
+		dva_xfer_free(&t);
+		if (rc)
+			break;
+		for (size_t i = 0; i < g->n; i++)
+			y[i] += one[i];
+		if (info && (ib.m > info->m || !b)) {
+			info->m = ib.m;
+			info->tail = ib.tail;
+		}
+		if (info)
+			info->nf += ib.nf;
+	}
+	free(one);
+	return rc;
+}
+
 int dva_comfort_carry(const dva_session *s, const dva_absorber *a, size_t na, double **y,
                       dva_xfer_info *info, dva_err *e)
 {
@@ -127,10 +199,17 @@ int dva_comfort_carry(const dva_session *s, const dva_absorber *a, size_t na, do
 		return -1;
 	}
 	tfdata d = {s->model, a, na, &xc, DVA_FRF_CUBIC};
-	dva_xfer t;
-	dva_xfer_init(&t, x, g->n, g->rate);
-	int rc = dva_xfer_apply(&t, model_tf, &d, out, info, e);
-	dva_xfer_free(&t);
+	int rc;
+	if (g->at_inputs) {
+		long chs[DVA_MAX_INPUTS];
+		rc = input_channels(s, &xc, chs, e) ||
+		     carry_each(s, &xc, chs, model_tf, &d, out, info, e);
+	} else {
+		dva_xfer t;
+		dva_xfer_init(&t, x, g->n, g->rate);
+		rc = dva_xfer_apply(&t, model_tf, &d, out, info, e);
+		dva_xfer_free(&t);
+	}
 	if (rc) {
 		free(out);
 		return -1;
@@ -191,13 +270,21 @@ int dva_comfort_seat(const dva_session *s, const dva_absorber *a, size_t na, dou
 		}
 		d.m.x = &xc;
 	}
+	long chs[DVA_MAX_INPUTS];
+	if (g->at_inputs && input_channels(s, &xc, chs, e))
+		return -1;
 	double *out = malloc(g->n * sizeof *out);
 	if (!out)
 		return dva_err_set(e, "out of memory for %zu samples", g->n);
-	dva_xfer t;
-	dva_xfer_init(&t, g->data + (size_t)ch * g->n, g->n, g->rate);
-	int rc = dva_xfer_apply(&t, seat_tf, &d, out, info, e);
-	dva_xfer_free(&t);
+	int rc;
+	if (g->at_inputs) {
+		rc = carry_each(s, &xc, chs, seat_tf, &d, out, info, e);
+	} else {
+		dva_xfer t;
+		dva_xfer_init(&t, g->data + (size_t)ch * g->n, g->n, g->rate);
+		rc = dva_xfer_apply(&t, seat_tf, &d, out, info, e);
+		dva_xfer_free(&t);
+	}
 	if (rc) {
 		free(out);
 		return -1;
@@ -235,6 +322,11 @@ int dva_comfort_estimator(const dva_session *s, dva_comfort_est *est, dva_err *e
 		    e,
 		    "the signal was measured at the output: the absorbers cannot be judged from it "
 		    "(load it `at input` to carry it through the model)");
+	if (g->at_inputs)
+		return dva_err_set(
+		    e, "the signal gives one channel per input (at inputs): the spectral estimate "
+		       "carries one input channel; judge such a signal with 'comfort' (time "
+		       "domain, every input)");
 	const double *x = g->data + (size_t)ch * g->n;
 	if (dva_comfort_check(x, g->n, g->rate, "signal", e))
 		return -1;
