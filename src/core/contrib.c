@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "contrib.h"
+#include "loadcase.h"
 
 static int by_share(const void *pa, const void *pb)
 {
@@ -30,10 +31,6 @@ int dva_contrib_at(const dva_model *m, const dva_absorber *a, size_t na, const d
 		return dva_err_set(e, "contributions need a positive frequency (got %g Hz)", f_hz);
 	if (x->nin == 0)
 		return dva_err_set(e, "contributions need an input node");
-	if (x->cased)
-		return dva_err_set(e,
-		                   "contributions are for inputs in phase: give the inputs again "
-		                   "without scale/delay/speed");
 	if (x->kind == DVA_RELATIVE)
 		return dva_err_set(e, "contributions of the modes to the relative displacement do "
 		                      "not sum to it (the input's own motion is subtracted): use "
@@ -80,10 +77,11 @@ int dva_contrib_at(const dva_model *m, const dva_absorber *a, size_t na, const d
 			goto done;
 		}
 	}
-	/* the input forces: unit forces, or those that give unit equal motion */
+	/* the input forces: the load case's weights c_b (unit forces in phase
+	 * without one), or those that move the inputs by c_b */
 	double complex *Fi = F + nin * nin;
 	for (size_t i = 0; i < nin; i++)
-		Fi[i] = 1.0;
+		Fi[i] = x->cased ? dva_case_weight(x, i, w) : 1.0;
 	double complex scale = 1.0;
 	if (x->motion) {
 		for (size_t r = 0; r < nin; r++)
@@ -108,14 +106,15 @@ int dva_contrib_at(const dva_model *m, const dva_absorber *a, size_t na, const d
 	} else if (x->kind == DVA_ACCELERANCE) {
 		scale = -w * w;
 	} else if (x->kind == DVA_TRANSMISSIBILITY) {
-		/* divide by the mean coupled response of the input nodes */
+		/* divide by the mean coupled response of the input nodes under the
+		 * same forces */
 		double complex hii = 0;
 		for (size_t r = 0; r < nin; r++)
 			for (size_t q = 0; q < nin; q++) {
 				double complex v = hxy(m, d, x->in[r], x->in[q]);
 				for (size_t n = 0; n < np; n++)
 					v -= hxy(m, d, x->in[r], pn[n]) * X[q * np + n];
-				hii += v;
+				hii += v * Fi[q];
 			}
 		scale = (double)nin / hii;
 	}

@@ -2,13 +2,14 @@
  * in physical coordinates: a free chain of four masses (a car body on two
  * air springs, with its rigid mode) with an absorber, two inputs, force and
  * prescribed motion; in-phase cases against the engine's own motion path;
- * plans against the direct path. */
+ * plans and the modal contributions' total against the direct path. */
 #include <complex.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/contrib.h"
 #include "core/loadcase.h"
 #include "core/plan.h"
 #include "tap.h"
@@ -147,6 +148,28 @@ int main(void)
 				   solver ? "full" : "fast", worst, rc ? ": " : "",
 				   rc ? e.msg : "");
 			}
+			/* the modal contributions' total (contrib) against the direct
+			 * solve, bare weights c_b in the modal forces */
+			double cworst = 0, sworst = 0;
+			for (size_t i = 0; i < nf; i++) {
+				dva_contrib c[N];
+				double complex T;
+				if (dva_contrib_at(m, &a, 1, &x, f[i], c, &T, &e)) {
+					cworst = INFINITY;
+					diag("%s", e.msg);
+					break;
+				}
+				double complex want = direct(&x, &a, f[i]);
+				cworst = fmax(cworst, cabs(T - want) / cabs(want));
+				double sum = 0;
+				for (int j = 0; j < N; j++)
+					sum += c[j].signed_share;
+				sworst = fmax(sworst, fabs(sum - 1));
+			}
+			ok(cworst < 1e-10 && sworst < 1e-12,
+			   "contrib with the load case: the modes' total against the direct solve "
+			   "%.3g, shares sum to 1 within %.3g",
+			   cworst, sworst);
 			/* the plan (the optimiser's and the workbench's path) */
 			double complex Hp[7], Hd[7];
 			dva_plan *p = dva_plan_new(
