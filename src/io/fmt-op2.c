@@ -28,7 +28,7 @@ typedef struct op2_mode {
 	size_t np;            /* points */
 	long *id;             /* point IDs */
 	signed char *t;       /* point types: 1 grid, 2 scalar, 3 extra */
-	double *v;            /* T1 T2 T3 per point (then their imaginary parts) */
+	double *v;            /* T1 T2 T3 R1 R2 R3 per point (then their imaginary parts) */
 	double srr, sii, sri; /* over every DOF, for the complex conversion */
 	size_t at;            /* byte offset of the data record */
 } op2_mode;
@@ -671,7 +671,7 @@ static int vec_data(op2 *f, const char *tab, const unsigned char *d, size_t nw, 
 	m->cplx = f->cur_cplx;
 	m->basic = tab[0] == 'B';
 	m->at = at;
-	size_t np = nw / per, nc = m->cplx ? 6 : 3;
+	size_t np = nw / per, nc = m->cplx ? 12 : 6;
 	m->id = malloc((np ? np : 1) * sizeof *m->id);
 	m->t = malloc(np ? np : 1);
 	m->v = malloc((np ? np : 1) * nc * sizeof *m->v);
@@ -715,13 +715,13 @@ static int vec_data(op2 *f, const char *tab, const unsigned char *d, size_t nw, 
 				m->sii += im * im;
 				m->sri += re * im;
 			}
-			for (int k = 0; k < 3; k++) {
-				m->v[6 * i + (size_t)k] = x[k];
-				m->v[6 * i + 3 + (size_t)k] = x[6 + k];
+			for (int k = 0; k < 6; k++) {
+				m->v[12 * i + (size_t)k] = x[k];
+				m->v[12 * i + 6 + (size_t)k] = x[6 + k];
 			}
 		} else
-			for (int k = 0; k < 3; k++)
-				m->v[3 * i + (size_t)k] = x[k];
+			for (int k = 0; k < 6; k++)
+				m->v[6 * i + (size_t)k] = x[k];
 	}
 	return 0;
 }
@@ -979,7 +979,12 @@ static dva_model *build(op2 *f, dva_err *e)
 	dva_mb b;
 	dva_mb_init(&b, f->path, o);
 	dva_model *model = NULL;
-	int di = o->dof == 'x' ? 0 : o->dof == 'y' ? 1 : 2;
+	/* the component: T1-T3, or R1-R3 for a rotational dof (a rotation
+	 * vector turns to basic as a translation does) */
+	int rot = dva_dof_rotation(o->dof);
+	char dc = rot ? (char)(o->dof - 'X' + 'x') : o->dof;
+	int di = dc == 'x' ? 0 : dc == 'y' ? 1 : 2;
+	size_t off = rot ? 3 : 0;
 	op2_mode *m0 = &f->modes[0];
 	size_t nscalar = 0, nogrid = 0;
 	double *val = NULL;
@@ -1024,19 +1029,19 @@ static dva_model *build(op2 *f, dva_err *e)
 		}
 		/* the chosen component of every point, in basic */
 		for (size_t i = 0; i < m->np; i++) {
-			size_t nc = m->cplx ? 6 : 3;
+			size_t nc = m->cplx ? 12 : 6;
 			const double *u = m->v + nc * i;
 			for (int part = 0; part < (m->cplx ? 2 : 1); part++) {
-				double c = u[3 * part + di];
+				const double *uc = u + 6 * (size_t)part + off;
+				double c = uc[di];
 				if (m->t[i] != 1)
-					c = u[3 *
-					      part]; /* a scalar or extra point: its one value */
+					c = u[6 * (size_t)part]; /* a scalar or extra point: its
+					                            one value */
 				else if (!m->basic) {
 					const op2_grid *g = find_grid(f, m->id[i]);
 					if (g && g->cd > 0) {
 						double ub[3];
-						vec_to_basic(find_cs(f, g->cd), g->x, u + 3 * part,
-						             ub);
+						vec_to_basic(find_cs(f, g->cd), g->x, uc, ub);
 						c = ub[di];
 					}
 				}

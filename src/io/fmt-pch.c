@@ -131,6 +131,7 @@ typedef struct pch {
 	const char *path, *path2;
 	const dva_load_opts *o;
 	int di, cplx; /* 0 real, 1 real/imaginary, 2 magnitude/phase */
+	int rot;      /* the dof is a rotation: R1-R3 instead of T1-T3 */
 	pch_pt pt;
 	pch_mode md;
 	int nodes_made;
@@ -149,9 +150,16 @@ static int push_point(pch *P, dva_err *e)
 	int nl = t->nl;
 	t->nl = 0;
 	int g = t->type == 'G';
+	/* a grid's second (and fourth) line holds its rotations R1-R3 */
+	int rl = P->rot && g;
+	if (rl && nl < (m->cplx ? 4 : 2))
+		return dva_err_set(e,
+		                   "%s:%ld: grid %ld has no rotation line (-CONT- R1 R2 R3) for "
+		                   "dof %s",
+		                   P->path, t->line, t->id, dva_dof_name(P->o->dof));
 	double re, im = 0;
 	if (!m->cplx) {
-		re = g ? t->v[0][P->di] : t->v[0][0];
+		re = g ? t->v[rl][P->di] : t->v[0][0];
 	} else {
 		if (nl < 3)
 			return dva_err_set(
@@ -178,13 +186,14 @@ static int push_point(pch *P, dva_err *e)
 				}
 			}
 		int c0 = g ? P->di : 0;
-		re = t->v[0][c0];
-		im = t->v[2][c0];
+		re = t->v[rl][c0];
+		im = t->v[2 + rl][c0];
 	}
 	if (g) {
-		/* every translation, for the all-zero-DOF warning (dva_mb_dofs) */
+		/* every translation (or rotation, for a rotational dof), for the
+		 * all-zero-DOF warning (dva_mb_dofs) */
 		for (int k = 0; k < 3; k++)
-			P->b.dofsq[k] += t->v[0][k] * t->v[0][k];
+			P->b.dofsq[k] += t->v[rl][k] * t->v[rl][k];
 		P->b.dofs_seen = 1;
 	} else
 		m->ns++;
@@ -302,7 +311,9 @@ dva_model *dva_pch_load(const char *path, const char *path2, const dva_load_opts
 	dva_model *m = NULL;
 	dva_lines L;
 	memset(&L, 0, sizeof L);
-	P.di = o->dof == 'x' ? 0 : o->dof == 'y' ? 1 : 2;
+	P.rot = dva_dof_rotation(o->dof);
+	char d = P.rot ? (char)(o->dof - 'X' + 'x') : o->dof;
+	P.di = d == 'x' ? 0 : d == 'y' ? 1 : 2;
 	if (path2 && read_coords(&P.c, path2, o, e))
 		goto out;
 	if (dva_lines_open(&L, path, o, e))

@@ -227,11 +227,15 @@ dva_model *dva_io_load_model(const char *path, const char *path2, const dva_load
 		return NULL;
 	}
 	if (dva_dof_rotation(o->dof) && strcmp(f->name, "uff") && strcmp(f->name, "dva") &&
-	    strcmp(f->name, "csv") && strcmp(f->name, "dvam")) {
+	    strcmp(f->name, "csv") && strcmp(f->name, "dvam") && strcmp(f->name, "pch") &&
+	    strcmp(f->name, "op2")) {
 		dva_err_set(e,
-		            "%s: dof %s: rotations are read from universal files (6-DOF shapes) "
-		            "and dva or CSV models, not %s",
-		            path, dva_dof_name(o->dof), f->name);
+		            "%s: dof %s: rotations are read from universal files (6-DOF shapes), "
+		            "Nastran punch and OP2 files (R1-R3) and dva or CSV models, not %s%s",
+		            path, dva_dof_name(o->dof), f->name,
+		            !strcmp(f->name, "frd") ? " (a CalculiX .frd holds the translations "
+		                                      "D1-D3 of its expanded elements)"
+		                                    : "");
 		return NULL;
 	}
 	dva_model *m = f->load(path, path2, o, e);

@@ -472,11 +472,12 @@ void dva_io_warn_zero_dof(const dva_load_opts *o, const char *path, const dva_mo
 	for (int k = 0; dofsq && k < 3; k++)
 		if (dofsq[k] > 0 && (best < 0 || dofsq[k] > dofsq[best]))
 			best = k;
+	const char *r = dva_dof_rotation(m->dof) ? "r" : "";
 	if (best >= 0)
 		dva_io_warn(o,
 		            "%s: every shape is zero in dof %s (every response will be zero): the "
-		            "motion is in dof %c (load model ... dof %c)",
-		            path, dva_dof_name(m->dof), "xyz"[best], "xyz"[best]);
+		            "motion is in dof %s%c (load model ... dof %s%c)",
+		            path, dva_dof_name(m->dof), r, "xyz"[best], r, "xyz"[best]);
 	else
 		dva_io_warn(o, "%s: every shape is zero in dof %s: every response will be zero",
 		            path, dva_dof_name(m->dof));

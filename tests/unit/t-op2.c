@@ -258,8 +258,8 @@ static const char *S(const char *name)
 }
 
 /* What the .f06 prints: the eigenvalue table (cycles, generalised mass) and
- * per eigenvector block the G-point rows (T1 T2 T3); complex blocks give the
- * real-part rows. */
+ * per eigenvector block the G-point rows (T1 T2 T3 R1 R2 R3); complex blocks
+ * give the real-part rows. */
 #define F06_MODES 16
 #define F06_PTS   64
 typedef struct f06 {
@@ -268,7 +268,7 @@ typedef struct f06 {
 	int nvec;
 	int np[F06_MODES];
 	long id[F06_MODES][F06_PTS];
-	double t[F06_MODES][F06_PTS][3];
+	double t[F06_MODES][F06_PTS][6];
 } f06;
 
 static int read_f06(const char *path, f06 *r)
@@ -304,7 +304,7 @@ static int read_f06(const char *path, f06 *r)
 			continue;
 		}
 		long a, b;
-		double x[6];
+		double x[8];
 		if (in_lama &&
 		    sscanf(line, "%ld %ld %lf %lf %lf %lf %lf", &a, &b, &x[0], &x[1], &x[2], &x[3],
 		           &x[4]) == 7 &&
@@ -328,11 +328,12 @@ static int read_f06(const char *path, f06 *r)
 			s++;
 		char type;
 		if (vec >= 0 &&
-		    sscanf(s, "%ld %c %lf %lf %lf", &a, &type, &x[0], &x[1], &x[2]) == 5 &&
+		    sscanf(s, "%ld %c %lf %lf %lf %lf %lf %lf", &a, &type, &x[0], &x[1], &x[2],
+		           &x[3], &x[4], &x[5]) == 8 &&
 		    type == 'G' && r->np[vec] < F06_PTS) {
 			int k = r->np[vec]++;
 			r->id[vec][k] = a;
-			for (int c = 0; c < 3; c++)
+			for (int c = 0; c < 6; c++)
 				r->t[vec][k][c] = x[c];
 		}
 	}
@@ -387,6 +388,31 @@ static double pair_err(const dva_model *m, const f06 *r, int j1, int c)
 			big = fmax(big, fabs(pf));
 		}
 	return worst / big;
+}
+
+/* The largest difference of DOF c (T1 .. R3: 0 .. 5) of every listed
+ * eigenvector from the listing's, each up to its sign, relative to the
+ * mode's largest value (modes whose component is all zero are passed over;
+ * *compared counts the others). */
+static double signed_err(const dva_model *m, const f06 *r, int c, int *compared)
+{
+	double worst = 0;
+	*compared = 0;
+	for (int j = 0; j < r->nvec && j < (int)m->nm; j++) {
+		double big = 0;
+		for (int k = 0; k < r->np[j]; k++)
+			big = fmax(big, fabs(r->t[j][k][c]));
+		if (big == 0)
+			continue;
+		++*compared;
+		for (int k = 0; k < r->np[j]; k++) {
+			long n = dva_model_find(m, r->id[j][k]);
+			double g = n < 0 ? 1e9 : m->phi[(size_t)n * m->nm + (size_t)j];
+			worst = fmax(worst,
+			             fmin(fabs(g - r->t[j][k][c]), fabs(g + r->t[j][k][c])) / big);
+		}
+	}
+	return worst;
 }
 
 static void real_files(void)
@@ -538,6 +564,29 @@ static void real_files(void)
 		   "guesses (%s)",
 		   m->assumed);
 	}
+	dva_model_free(m);
+	/* rotations: dof rx, ry of the fsi run's punch and OP2 are the listing's
+	 * R1, R2 (the complex roots' real parts; their imaginary parts are 0) */
+	static const char *const fsi[] = {"pynastran_fsi.pch", "pynastran_fsi.op2"};
+	for (int k = 0; k < 2; k++)
+		for (int c = 3; c <= 4; c++) {
+			m = load(S(fsi[k]), c == 3 ? 'X' : 'Y', &e);
+			int nc = 0;
+			double re = m ? signed_err(m, &r, c, &nc) : 1e9;
+			ok(m && m->dof == (c == 3 ? 'X' : 'Y') && nc >= 9 && re < 1e-6,
+			   "%s: dof %s: R%d of %d eigenvectors = the .f06 (err %.1e)%s%s", fsi[k],
+			   c == 3 ? "rx" : "ry", c - 2, nc, re, m ? "" : ": ", m ? "" : e.msg);
+			dva_model_free(m);
+		}
+	/* the beam's torsion mode 5 (R1 0.1015 .. 1, translations at round-off) */
+	read_f06(S("pynastran_beam_modes.f06"), &r);
+	m = load(S("pynastran_beam_modes_m1.op2"), 'X', &e);
+	static const int torsion[] = {5, 0};
+	double ve = m ? vec_err(m, &r, torsion, 3, 1) : 1;
+	ok(ve < 1e-6,
+	   "beam_modes_m1.op2: dof rx: R1 of eigenvector 5 (torsion) = the .f06 rows "
+	   "(err %.1e)",
+	   ve);
 	dva_model_free(m);
 }
 
