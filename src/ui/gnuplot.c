@@ -29,6 +29,24 @@
 
 #define GP_TIMEOUT_MS 20000
 
+typedef struct buf {
+	char *p;
+	size_t n, cap;
+} buf;
+
+/* One command/answer exchange in flight: the script and the stdin lines
+ * being written, what came back on stdout and stderr, and whether each
+ * stream's marker has been seen. */
+typedef struct xchg {
+	int active;
+	buf w; /* the script, ending in exit */
+	size_t sent, tsent, tn;
+	char mark[64], tail[320];
+	buf out, err;
+	int got_out, got_err;
+	long deadline;
+} xchg;
+
 struct dva_gp {
 	pid_t pid;
 	int in, out, err;   /* our ends: gnuplot's stdin, stdout, stderr */
@@ -36,12 +54,22 @@ struct dva_gp {
 	unsigned seq;
 	int window; /* -1 unknown, 0 none, 1 a window terminal exists */
 	char wterm[16];
+	/* a window redraw sent without waiting (dva_gp_plot.async), the newest
+	 * one asked for meanwhile (older ones are dropped: only the newest is
+	 * worth drawing), and what gnuplot said about one finished unseen */
+	xchg x;
+	char *queued;
+	char late[DVA_ERRLEN];
+	unsigned long frames_sent, frames_dropped;
 };
 
-typedef struct buf {
-	char *p;
-	size_t n, cap;
-} buf;
+static void xchg_free(xchg *x)
+{
+	free(x->w.p);
+	free(x->out.p);
+	free(x->err.p);
+	memset(x, 0, sizeof *x);
+}
 
 static int buf_add(buf *b, const char *s, size_t k)
 {
@@ -253,6 +281,8 @@ void dva_gp_stop(dva_gp *g)
 {
 	if (!g)
 		return;
+	free(g->queued);
+	xchg_free(&g->x);
 	if (g->in >= 0) {
 		if (write(g->in, "quit\n", 5) < 0) {
 			/* already gone */
@@ -318,63 +348,97 @@ static void drain(dva_gp *g)
 	}
 }
 
-/* Sends cmds (through the script pipe), then marker lines on both streams,
- * and collects what came out on stdout and stderr before the markers. */
-static int exchange(dva_gp *g, const char *cmds, buf *out, buf *err, dva_err *e)
+/* Sets up an exchange: cmds go through the script pipe, then marker lines
+ * on both streams; nothing is written yet. */
+static int xchg_start(dva_gp *g, const char *cmds, dva_err *e)
 {
-	char mark[64], tail[320];
-	snprintf(mark, sizeof mark, "DVA-SYNC-%u-%ld", ++g->seq, (long)getpid());
-	snprintf(tail, sizeof tail,
-	         "load '/dev/fd/3'\nset print '-'\nprint '%s'\nset print\nprinterr '%s'\n", mark,
-	         mark);
-	buf w = {0};
-	if (buf_add(&w, cmds, strlen(cmds)) < 0 || buf_add(&w, "\nexit\n", 6) < 0) {
-		free(w.p);
+	xchg *x = &g->x;
+	memset(x, 0, sizeof *x);
+	snprintf(x->mark, sizeof x->mark, "DVA-SYNC-%u-%ld", ++g->seq, (long)getpid());
+	snprintf(x->tail, sizeof x->tail,
+	         "load '/dev/fd/3'\nset print '-'\nprint '%s'\nset print\nprinterr '%s'\n", x->mark,
+	         x->mark);
+	if (buf_add(&x->w, cmds, strlen(cmds)) < 0 || buf_add(&x->w, "\nexit\n", 6) < 0) {
+		xchg_free(x);
 		return dva_err_set(e, "out of memory");
 	}
-	size_t sent = 0, tsent = 0, tn = strlen(tail);
-	int got_out = 0, got_err = 0, rc = 0;
-	long deadline = now_ms() + GP_TIMEOUT_MS;
-	while (!(got_out && got_err)) {
+	x->tn = strlen(x->tail);
+	x->deadline = now_ms() + GP_TIMEOUT_MS;
+	x->active = 1;
+	return 0;
+}
+
+/* The stream is out of step after a failed exchange: a fresh process next
+ * time. What an abandoned load left in the pipe is drained either way. */
+static void xchg_end(dva_gp *g, int failed)
+{
+	drain(g);
+	g->x.active = 0;
+	if (failed && g->in >= 0) {
+		close(g->in);
+		g->in = -1;
+	}
+}
+
+/* Moves the exchange on, waiting at most wait_ms (0: not at all; the
+ * deadline bounds it too): 1 when both markers came, 0 when not yet, -1 on
+ * an error (the exchange is then over). */
+static int xchg_step(dva_gp *g, long wait_ms, dva_err *e)
+{
+	xchg *x = &g->x;
+	for (;;) {
+		if (x->got_out && x->got_err) {
+			xchg_end(g, 0);
+			return 1;
+		}
 		struct pollfd pf[4] = {{g->out, POLLIN, 0},
 		                       {g->err, POLLIN, 0},
 		                       {g->in, POLLOUT, 0},
 		                       {g->data_w, POLLOUT, 0}};
 		/* the stdin lines while they last, the script until sent or abandoned */
-		pf[2].fd = tsent < tn ? g->in : -1;
-		pf[3].fd = sent < w.n ? g->data_w : -1;
-		long left = deadline - now_ms();
+		pf[2].fd = x->tsent < x->tn ? g->in : -1;
+		pf[3].fd = x->sent < x->w.n ? g->data_w : -1;
+		long now = now_ms(), left = x->deadline - now;
 		if (left <= 0) {
-			rc = dva_err_set(e, "gnuplot did not answer within %d s",
-			                 GP_TIMEOUT_MS / 1000);
-			break;
+			dva_err_set(e, "gnuplot did not answer within %d s", GP_TIMEOUT_MS / 1000);
+			xchg_end(g, 1);
+			return -1;
 		}
-		int r = poll(pf, 4, (int)left);
+		int r = poll(pf, 4, (int)(wait_ms < left ? wait_ms : left));
 		if (r < 0 && errno == EINTR)
 			continue;
 		if (r < 0) {
-			rc = dva_err_set(e, "gnuplot: poll: %s", strerror(errno));
-			break;
+			dva_err_set(e, "gnuplot: poll: %s", strerror(errno));
+			xchg_end(g, 1);
+			return -1;
+		}
+		if (r == 0 && wait_ms <= 0)
+			return 0;
+		if (r == 0) {
+			wait_ms -= now_ms() - now;
+			if (wait_ms <= 0)
+				return 0;
+			continue;
 		}
 		if (pf[2].fd >= 0 && (pf[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
-			ssize_t k = write(g->in, tail + tsent, tn - tsent);
+			ssize_t k = write(g->in, x->tail + x->tsent, x->tn - x->tsent);
 			if (k < 0 && errno != EINTR && errno != EAGAIN) {
-				rc = dva_err_set(e, "gnuplot has exited (write: %s)",
-				                 strerror(errno));
-				break;
+				dva_err_set(e, "gnuplot has exited (write: %s)", strerror(errno));
+				xchg_end(g, 1);
+				return -1;
 			}
 			if (k > 0)
-				tsent += (size_t)k;
+				x->tsent += (size_t)k;
 		}
 		if (pf[3].fd >= 0 && (pf[3].revents & (POLLOUT | POLLERR | POLLHUP))) {
-			ssize_t k = write(g->data_w, w.p + sent, w.n - sent);
+			ssize_t k = write(g->data_w, x->w.p + x->sent, x->w.n - x->sent);
 			if (k < 0 && errno != EINTR && errno != EAGAIN) {
-				rc = dva_err_set(e, "gnuplot has exited (write: %s)",
-				                 strerror(errno));
-				break;
+				dva_err_set(e, "gnuplot has exited (write: %s)", strerror(errno));
+				xchg_end(g, 1);
+				return -1;
 			}
 			if (k > 0)
-				sent += (size_t)k;
+				x->sent += (size_t)k;
 		}
 		for (int i = 0; i < 2; i++) {
 			if (!(pf[i].revents & (POLLIN | POLLHUP | POLLERR)))
@@ -384,31 +448,70 @@ static int exchange(dva_gp *g, const char *cmds, buf *out, buf *err, dva_err *e)
 			if (k < 0 && errno == EINTR)
 				continue;
 			if (k <= 0) {
-				rc = dva_err_set(e, "gnuplot has exited%s%s", err->n ? ": " : "",
-				                 err->n ? err->p : "");
-				goto done;
+				dva_err_set(e, "gnuplot has exited%s%s", x->err.n ? ": " : "",
+				            x->err.n ? x->err.p : "");
+				xchg_end(g, 1);
+				return -1;
 			}
-			buf *b = i == 0 ? out : err;
+			buf *b = i == 0 ? &x->out : &x->err;
 			if (buf_add(b, tmp, (size_t)k) < 0) {
-				rc = dva_err_set(e, "out of memory");
-				goto done;
+				dva_err_set(e, "out of memory");
+				xchg_end(g, 1);
+				return -1;
 			}
-			if (i == 0 && !got_out)
-				got_out = cut_mark(b, mark);
-			if (i == 1 && !got_err)
-				got_err = cut_mark(b, mark);
+			if (i == 0 && !x->got_out)
+				x->got_out = cut_mark(b, x->mark);
+			if (i == 1 && !x->got_err)
+				x->got_err = cut_mark(b, x->mark);
 		}
+		/* a step that moved something and was asked not to wait ends here */
+		if (wait_ms <= 0 && !(x->got_out && x->got_err))
+			return 0;
 	}
-done:
-	free(w.p);
-	/* both markers came after the load ended: what is left was abandoned */
-	drain(g);
-	if (rc < 0) {
-		/* the stream is out of step now: a fresh process next time */
-		close(g->in);
-		g->in = -1;
+}
+
+static void late_errors(dva_gp *g, const char *err);
+
+/* A window redraw still on its way is finished first (waiting for it: the
+ * streams carry one exchange at a time), and what was queued behind it is
+ * dropped: the exchange that follows draws what is wanted now. */
+static void settle(dva_gp *g)
+{
+	free(g->queued);
+	if (g->queued)
+		g->frames_dropped++;
+	g->queued = NULL;
+	if (!g->x.active)
+		return;
+	dva_err e;
+	int r;
+	while ((r = xchg_step(g, GP_TIMEOUT_MS, &e)) == 0) {
 	}
-	return rc;
+	if (r < 0)
+		snprintf(g->late, sizeof g->late, "%s", e.msg);
+	else
+		late_errors(g, g->x.err.p);
+	xchg_free(&g->x);
+}
+
+/* Sends cmds and collects what came out on stdout and stderr before the
+ * markers, waiting for them. */
+static int exchange(dva_gp *g, const char *cmds, buf *out, buf *err, dva_err *e)
+{
+	settle(g);
+	if (g->in < 0)
+		return dva_err_set(e, "gnuplot has exited; it is started again with the next plot");
+	if (xchg_start(g, cmds, e) < 0)
+		return -1;
+	int r;
+	while ((r = xchg_step(g, GP_TIMEOUT_MS, e)) == 0) {
+	}
+	*out = g->x.out;
+	*err = g->x.err;
+	g->x.out = (buf){0};
+	g->x.err = (buf){0};
+	xchg_free(&g->x);
+	return r < 0 ? -1 : 0;
 }
 
 /* gnuplot's messages without the blank lines and the echo of the command. */
@@ -450,6 +553,70 @@ static int only_warnings(const char *s)
 		line = nl ? nl + 1 : NULL;
 	}
 	return 1;
+}
+
+static void late_errors(dva_gp *g, const char *err)
+{
+	if (!err || !*err || only_warnings(err))
+		return;
+	char msg[DVA_ERRLEN - 48];
+	tidy_errors(err, msg, sizeof msg);
+	snprintf(g->late, sizeof g->late, "gnuplot: %s", msg);
+}
+
+/* Starts the exchange of a window redraw and writes what the pipes take now. */
+static void send_frame(dva_gp *g, const char *cmds)
+{
+	dva_err e;
+	if (xchg_start(g, cmds, &e) < 0) {
+		snprintf(g->late, sizeof g->late, "%s", e.msg);
+		return;
+	}
+	g->frames_sent++;
+	if (xchg_step(g, 0, &e) < 0) {
+		snprintf(g->late, sizeof g->late, "%s", e.msg);
+		xchg_free(&g->x);
+	}
+}
+
+int dva_gp_pump(dva_gp *g, char *msg, size_t len)
+{
+	if (!g)
+		return 0;
+	if (g->x.active) {
+		dva_err e;
+		int r = xchg_step(g, 0, &e);
+		if (r != 0) {
+			if (r < 0)
+				snprintf(g->late, sizeof g->late, "%s", e.msg);
+			else
+				late_errors(g, g->x.err.p);
+			xchg_free(&g->x);
+		}
+	}
+	if (!g->x.active && g->queued) {
+		char *q = g->queued;
+		g->queued = NULL;
+		if (g->in >= 0)
+			send_frame(g, q);
+		free(q);
+	}
+	if (!g->late[0])
+		return 0;
+	snprintf(msg, len, "%s", g->late);
+	g->late[0] = 0;
+	return 1;
+}
+
+int dva_gp_pending(const dva_gp *g)
+{
+	return g && (g->x.active || g->queued);
+}
+
+void dva_gp_frames(const dva_gp *g, unsigned long *sent, unsigned long *dropped)
+{
+	*sent = g ? g->frames_sent : 0;
+	*dropped = g ? g->frames_dropped : 0;
 }
 
 static int run(dva_gp *g, const char *cmds, buf *out, dva_err *e)
@@ -822,6 +989,28 @@ int dva_gp_draw(dva_gp *g, const dva_gp_plot *p, char **text, int *window, dva_e
 	}
 	if (script(p, term, tmp, &b, e) < 0)
 		goto out;
+	if (win && p->async) {
+		/* on its way without waiting; only the newest of those asked for
+		 * while one is drawn is sent after it */
+		if (g->in < 0) {
+			dva_err_set(e,
+			            "gnuplot has exited; it is started again with the next plot");
+			goto out;
+		}
+		if (g->x.active) {
+			if (g->queued)
+				g->frames_dropped++;
+			free(g->queued);
+			g->queued = b.p;
+			b.p = NULL;
+		} else {
+			send_frame(g, b.p);
+		}
+		if (window)
+			*window = 1;
+		rc = 0;
+		goto out;
+	}
 	if (run(g, b.p, &out, e) < 0)
 		goto out;
 	if (tmp) {

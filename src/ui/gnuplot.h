@@ -70,6 +70,11 @@ typedef struct dva_gp_plot {
 	int dumb_w, dumb_h;        /* dumb size in characters (0: 79 x 24) */
 	int from_zero;             /* linear y from 0, key at the bottom (values >= 0 over time) */
 	double xlo, xhi, ylo, yhi; /* the view; lo == hi: gnuplot's autoscale */
+	/* a window redraw that does not wait for gnuplot: dva_gp_draw returns once
+	 * the script is on its way (or queued behind the one being drawn, which
+	 * replaces any queued before it), and gnuplot's errors about it come from
+	 * dva_gp_pump; other targets ignore it */
+	int async;
 } dva_gp_plot;
 
 /* Plots. A window is window 0 of the terminal, titled "dva: TITLE" (or
@@ -79,6 +84,16 @@ typedef struct dva_gp_plot {
  * into place only when gnuplot reported no error. *window is set to 1 when a
  * live window was used. Returns 0, or -1 with gnuplot's own error text. */
 int dva_gp_draw(dva_gp *g, const dva_gp_plot *p, char **text, int *window, dva_err *e);
+
+/* Moves asynchronous window redraws on without waiting: reads what gnuplot
+ * answered, sends the queued redraw once the one before it is drawn. 1 and
+ * a message in msg when gnuplot reported an error about one (or its process
+ * failed), else 0. Call it often while dva_gp_pending says so. A synchronous
+ * draw waits for a redraw on its way first and drops the queued one. */
+int dva_gp_pump(dva_gp *g, char *msg, size_t len);
+int dva_gp_pending(const dva_gp *g);
+/* Redraws sent asynchronously, and those dropped for a newer one. */
+void dva_gp_frames(const dva_gp *g, unsigned long *sent, unsigned long *dropped);
 
 /* The script dva_gp_draw would send for p to a terminal term (a "set
  * terminal ..." line) writing to output (NULL: none), malloc'd into *out;

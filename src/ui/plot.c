@@ -21,6 +21,7 @@ static int gp_window;      /* a live window shows the session */
 static int gp_nowin;       /* a window could not be opened: dumb from now on */
 static char gp_title[256]; /* the title it was drawn with */
 static int gp_still;       /* drawing curves handed over whole: the window will not follow */
+static int gp_async;       /* redraws of an open window do not wait for gnuplot */
 
 int dva_ui_utf8(void)
 {
@@ -284,7 +285,7 @@ static int plot_target(const char *how, const char *file, dva_err *e)
 /* The plot through gnuplot: a window where there is one, else the dumb
  * picture into *text (or fe->print), or a file. */
 static int gp_plot(dva_frontend *fe, const dva_plot_data *d, const char *file, const char *title,
-                   int w, int h, char **text, dva_err *e)
+                   int w, int h, char **text, int refresh, dva_err *e)
 {
 	int ready = gp_ready(fe, file, "the ASCII plot", e);
 	if (ready < 0)
@@ -312,7 +313,10 @@ static int gp_plot(dva_frontend *fe, const dva_plot_data *d, const char *file, c
 	                 .xlo = d->view_x[0],
 	                 .xhi = d->view_x[1],
 	                 .ylo = d->view_y[0],
-	                 .yhi = d->view_y[1]};
+	                 .yhi = d->view_y[1],
+	                 /* a window already open follows the design without waiting:
+	                  * its errors come through dva_ui_plot_pump */
+	                 .async = refresh && gp_async && gp_window && wterm};
 	char *out = NULL;
 	int win = 0;
 	int rc = dva_gp_draw(gp, &p, &out, &win, e);
@@ -373,7 +377,7 @@ int dva_ui_plot_sized(dva_frontend *fe, dva_session *s, const char *how, const c
 		         d.nleft, d.nleft == 1 ? "" : "s", DVA_CANVAS_MAXSERIES, d.left);
 		say(fe, msg);
 	}
-	int rc = want_gp ? gp_plot(fe, &d, file, title, w, h, text, e)
+	int rc = want_gp ? gp_plot(fe, &d, file, title, w, h, text, 0, e)
 	                 : ascii_plot(fe, &d, file, title, w, h, dva_ui_utf8(), text, e);
 	dva_plot_data_free(&d);
 	return rc;
@@ -401,7 +405,7 @@ void dva_ui_plot_refresh_with(dva_frontend *fe, dva_session *s, const dva_plot_d
 			return;
 		}
 	}
-	if (gp_plot(fe, d ? d : &own, NULL, title[0] ? title : NULL, 0, 0, NULL, &e) < 0)
+	if (gp_plot(fe, d ? d : &own, NULL, title[0] ? title : NULL, 0, 0, NULL, 1, &e) < 0)
 		say(fe, e.msg);
 	if (!d)
 		dva_plot_data_free(&own);
@@ -410,6 +414,21 @@ void dva_ui_plot_refresh_with(dva_frontend *fe, dva_session *s, const dva_plot_d
 void dva_ui_plot_refresh(dva_frontend *fe, dva_session *s)
 {
 	dva_ui_plot_refresh_with(fe, s, NULL);
+}
+
+void dva_ui_plot_async(int on)
+{
+	gp_async = on;
+}
+
+int dva_ui_plot_pending(void)
+{
+	return dva_gp_pending(gp);
+}
+
+int dva_ui_plot_pump(char *msg, size_t len)
+{
+	return dva_gp_pump(gp, msg, len);
 }
 
 void dva_ui_plot_shutdown(void)
@@ -547,7 +566,7 @@ int dva_ui_xy_plot(dva_frontend *fe, const dva_xy_spec *sp, const char *how, con
 		return ascii_plot(fe, &d, file, sp->title, w, h, dva_ui_utf8(), NULL, e);
 	int keep = gp_window;
 	gp_still = 1;
-	int rc = gp_plot(fe, &d, file, sp->title, w, h, NULL, e);
+	int rc = gp_plot(fe, &d, file, sp->title, w, h, NULL, 0, e);
 	gp_still = 0;
 	if (!file && rc == 0 && gp_window)
 		gp_window = 0; /* the window shows the spectrum until the next plot */

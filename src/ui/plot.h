@@ -78,6 +78,14 @@ const char *dva_ui_kind_label(dva_resp_kind k);
 void dva_ui_plot_refresh(dva_frontend *fe, dva_session *s);
 /* The same with the curves already computed (the workbench's); d may be NULL. */
 void dva_ui_plot_refresh_with(dva_frontend *fe, dva_session *s, const dva_plot_data *d);
+/* on: redraws of an open window (dva_ui_plot_refresh...) are sent without
+ * waiting for gnuplot (the workbench, where a nudge must not wait); only the
+ * newest of those asked for while one is drawn follows it. Then call
+ * dva_ui_plot_pump often while dva_ui_plot_pending: 1 and gnuplot's message
+ * when it reported an error about one. */
+void dva_ui_plot_async(int on);
+int dva_ui_plot_pending(void);
+int dva_ui_plot_pump(char *msg, size_t len);
 /* Stops the gnuplot process if one runs (at exit). */
 void dva_ui_plot_shutdown(void);
 

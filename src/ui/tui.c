@@ -105,8 +105,16 @@ static void main_loop(tui *t)
 {
 	while (!t->quit) {
 		wint_t ch;
-		wtimeout(t->cmd, 100);
+		/* a window redraw on its way is followed closely: the next one
+		 * queued behind it goes out as soon as gnuplot is done */
+		wtimeout(t->cmd, dva_ui_plot_pending() ? 4 : 100);
 		int r = wget_wch(t->cmd, &ch);
+		char gmsg[DVA_ERRLEN];
+		if (dva_ui_plot_pump(gmsg, sizeof gmsg)) {
+			t->fe.error(&t->fe, gmsg);
+			tui_paint(t);
+			doupdate();
+		}
 		if (tui_interrupt) {
 			/* Ctrl-C at the prompt: drop the line, as a shell does */
 			tui_interrupt = 0;
@@ -210,7 +218,9 @@ int dva_tui_run(dva_session *s, const dva_run_opts *o)
 	tui_paint(t);
 	doupdate();
 
+	dva_ui_plot_async(1);
 	main_loop(t);
+	dva_ui_plot_async(0);
 
 	tui_rl_remove(t);
 	if (t->hist[0])
