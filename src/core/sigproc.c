@@ -559,6 +559,93 @@ int dva_signal_synth(const dva_psd_shape *s, double fs, size_t n, uint64_t seed,
 	return rc;
 }
 
+/* L L^T = G for a positive semi-definite G (k x k, row-major): the
+ * Cholesky factor with a pivot that rounding leaves at or below 0 taken as 0
+ * (its column then 0), so a fully coherent G gives one non-zero column. */
+static void psd_cholesky(const double *G, size_t k, double *L)
+{
+	memset(L, 0, k * k * sizeof *L);
+	for (size_t j = 0; j < k; j++) {
+		double d = G[j * k + j];
+		for (size_t q = 0; q < j; q++)
+			d -= L[j * k + q] * L[j * k + q];
+		if (!(d > 1e-12))
+			continue;
+		L[j * k + j] = sqrt(d);
+		for (size_t i = j + 1; i < k; i++) {
+			double v = G[i * k + j];
+			for (size_t q = 0; q < j; q++)
+				v -= L[i * k + q] * L[j * k + q];
+			L[i * k + j] = v / L[j * k + j];
+		}
+	}
+}
+
+int dva_synth_coherent(const double *x, size_t n, double fs, size_t k, dva_coherence_fn gamma,
+                       void *gd, uint64_t seed, double *out, dva_err *e)
+{
+	if (k < 1 || n < 2)
+		return dva_err_set(e, "coherent inputs: need at least one channel of two samples");
+	size_t nb = n / 2 + 1;
+	double *buf = fftw_alloc_real(n), *G = malloc(k * k * sizeof *G),
+	       *L = malloc(k * k * sizeof *L);
+	double complex *X = fftw_alloc_complex(nb), *Z = fftw_alloc_complex(k * nb);
+	int rc = 0;
+	if (!buf || !G || !L || !X || !Z) {
+		rc = dva_err_set(e, "out of memory for %zu coherent channels of %zu samples", k, n);
+		goto out;
+	}
+	memcpy(buf, x, n * sizeof *buf);
+	fftw_plan fw = fftw_plan_dft_r2c_1d((int)n, buf, X, FFTW_ESTIMATE);
+	fftw_execute(fw);
+	fftw_destroy_plan(fw);
+	/* Z_0 = X, the others X's magnitudes with independent phases (a real
+	 * coefficient at 0 Hz and Nyquist: a random sign) */
+	dva_rng r;
+	dva_rng_seed(&r, seed);
+	memcpy(Z, X, nb * sizeof *Z);
+	for (size_t c = 1; c < k; c++)
+		for (size_t q = 0; q < nb; q++) {
+			double a = cabs(X[q]);
+			if (q == 0 || (n % 2 == 0 && q == nb - 1))
+				Z[c * nb + q] = dva_rng_uniform(&r) < 0.5 ? -a : a;
+			else {
+				double ph = 2 * M_PI * dva_rng_uniform(&r);
+				Z[c * nb + q] = a * (cos(ph) + I * sin(ph));
+			}
+		}
+	/* y = L z bin by bin, into Z in place (row b of L reaches z_0..z_b only,
+	 * so the channels are made from the last down) */
+	for (size_t q = 0; q < nb; q++) {
+		double f = (double)q * fs / (double)n;
+		for (size_t i = 0; i < k; i++)
+			for (size_t j = 0; j < k; j++)
+				G[i * k + j] = i == j ? 1 : gamma(gd, i, j, f);
+		psd_cholesky(G, k, L);
+		for (size_t b = k; b-- > 0;) {
+			double complex v = 0;
+			for (size_t c = 0; c <= b; c++)
+				v += L[b * k + c] * Z[c * nb + q];
+			Z[b * nb + q] = v;
+		}
+	}
+	fftw_plan bw = fftw_plan_dft_c2r_1d((int)n, X, buf, FFTW_ESTIMATE);
+	for (size_t b = 0; b < k; b++) {
+		memcpy(X, Z + b * nb, nb * sizeof *X);
+		fftw_execute(bw);
+		for (size_t i = 0; i < n; i++)
+			out[b * n + i] = buf[i] / (double)n;
+	}
+	fftw_destroy_plan(bw);
+out:
+	fftw_free(buf);
+	fftw_free(X);
+	fftw_free(Z);
+	free(G);
+	free(L);
+	return rc;
+}
+
 double dva_psd_shape_ms(const dva_psd_shape *s, double fmax)
 {
 	return integrate(shape_fn, s, fmax);

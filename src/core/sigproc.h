@@ -93,6 +93,19 @@ int dva_comfort_estimate(const dva_comfort_est *c, const double *f, const double
 int dva_comfort_objective(const dva_comfort_est *c, const double *f, const double complex *H,
                           size_t nf, double *index, dva_err *e);
 
+/* The coherence of inputs a and b (a != b) at f Hz, in [0, 1]. */
+typedef double (*dva_coherence_fn)(void *data, size_t a, size_t b, double f);
+
+/* k channels of n samples at fs Hz (out, channel-major) whose coherence is
+ * gamma: channel 0 is x itself, each other one has x's periodogram with
+ * seeded independent phases, mixed bin by bin through the Cholesky factor L
+ * of the coherence matrix G(f) (y = L z), so |coherence| is gamma in
+ * expectation and every channel keeps x's spectrum. gamma 1 everywhere gives
+ * k copies of x; 0, independent channels. Circular in time (the n-point
+ * FFT of x). */
+int dva_synth_coherent(const double *x, size_t n, double fs, size_t k, dva_coherence_fn gamma,
+                       void *gd, uint64_t seed, double *out, dva_err *e);
+
 /* Seeded random numbers (xoshiro256**, seeded through splitmix64). */
 typedef struct dva_rng {
 	uint64_t s[4];

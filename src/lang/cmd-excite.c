@@ -52,11 +52,23 @@ static int exec_input(dva_ctx *c)
 		                "speed and positions go together (delay = position / speed)");
 	if (speed && given[1])
 		return dva_fail(c, "delay", "give either delays or a speed and positions");
+	int partial = dva_has(c, "coherence") || dva_has(c, "coherence-decay");
+	if (dva_has(c, "seed") && !partial)
+		return dva_fail(c, "seed",
+		                "seed draws the partially coherent inputs: give coherence "
+		                "or coherence-decay with it");
+	if (partial && v->nlist < 2)
+		return dva_fail(c, dva_has(c, "coherence") ? "coherence" : "coherence-decay",
+		                "coherence is between inputs: give two or more input nodes");
 	dva_session *s = c->s;
 	memcpy(s->in_label, labels, v->nlist * sizeof labels[0]);
 	s->nin = v->nlist;
 	s->motion = dva_has(c, "motion");
-	s->lc = speed ? 2 : given[0] || given[1] ? 1 : 0;
+	s->lc = speed ? 2 : given[0] || given[1] || partial ? 1 : 0;
+	s->lc_partial = partial;
+	s->lc_coh = dva_num(c, "coherence", 1);
+	s->lc_decay = dva_num(c, "coherence-decay", 0);
+	s->lc_seed = (unsigned long)dva_num(c, "seed", 1);
 	s->lc_speed = speed ? dva_num(c, "speed", 1) : 0;
 	memcpy(s->lc_scale, vals[0], v->nlist * sizeof vals[0][0]);
 	memcpy(s->lc_delay, vals[1], v->nlist * sizeof vals[1][0]);
@@ -72,6 +84,9 @@ static const dva_argspec input_args[] = {
     {.key = "delay", .type = ARG_LIST, .dim = "s", .meta = "T[,T...]"},
     {.key = "speed", .type = ARG_NUM, .lo = 0, .hi = INFINITY, .flags = ARG_EXCL_LO, .meta = "M/S"},
     {.key = "positions", .type = ARG_LIST, .dim = "m", .meta = "P[,P...]"},
+    {.key = "coherence", .type = ARG_NUM, .dim = "", .lo = 0, .hi = 1, .meta = "G"},
+    {.key = "coherence-decay", .type = ARG_NUM, .dim = "", .lo = 0, .hi = 1e6, .meta = "A"},
+    {.key = "seed", .type = ARG_NUM, .dim = "", .lo = 0, .hi = 4294967295.0, .meta = "N"},
     {0},
 };
 
@@ -90,6 +105,11 @@ const dva_cmd_entry cmd_input_entry = {
             "x_o = H_ob H_bb^-1 x_b over X (coupled receptances, absorbers included); with force\n"
             "the forces carry the weights. One value stands for every input. A new 'input'\n"
             "without them puts the inputs back in phase. 'sweep speed' varies V.\n"
+            "Partially coherent inputs, for comfort from a signal at input: coherence G (0..1)\n"
+            "and coherence-decay A make gamma_ab(f) = G exp(-A f |T_a - T_b|) (T the delays);\n"
+            "comfort then drives the first input with the signal and the others with seeded\n"
+            "copies of its spectrum mixed to that coherence (seed N, default 1). The frequency\n"
+            "responses (solve, peaks, the optimiser's band) take the inputs fully coherent.\n"
             "Default input when none is set: the antinode of the first elastic mode.\n"
             "Example: input node 57,449,91,483 motion speed 97.2 positions 0,2.5,17.5,20",
     .args = input_args,

@@ -269,6 +269,11 @@ static int exec_model(dva_ctx *c)
 			   s->lc_speed, 3.6 * s->lc_speed);
 		else if (s->lc)
 			KV("load case", "scale and delay per input");
+		if (s->lc_partial)
+			KV("coherence",
+			   "%.6g exp(-%.6g f |T_a - T_b|) between inputs, seed %lu "
+			   "(comfort)",
+			   s->lc_coh, s->lc_decay, s->lc_seed);
 		KV("output", "node %ld%s", m->nodes[x.out].label, s->has_out ? "" : dflt);
 	}
 	if (m && m->nr && m->resid_beta > 0)

@@ -124,11 +124,13 @@ static int input_channels(const dva_session *s, const dva_excitation *x, long *c
 	return 0;
 }
 
-/* y = sum over the inputs b of the response to channel ch[b] alone, input b
- * moving and the others held (x_o = sum_b T_ob x_b by superposition; T_ob is
- * the load case with scale e_b): tf reads the excitation through xc. */
-static int carry_each(const dva_session *s, dva_excitation *xc, const long *ch, dva_tf_fn tf,
-                      void *data, double *y, dva_xfer_info *info, dva_err *e)
+/* y = sum over the inputs b of the response to channel x[b] alone, input b
+ * moving (or pushed) with weight scale[b] e^(-i w delay[b]) and the others
+ * held (x_o = sum_b T_ob c_b x_b by superposition; T_ob c_b is the load case
+ * with that weight at b and 0 elsewhere): tf reads the excitation through xc. */
+static int carry_each(const dva_session *s, dva_excitation *xc, const double *const *x,
+                      const double *scale, const double *delay, dva_tf_fn tf, void *data, double *y,
+                      dva_xfer_info *info, dva_err *e)
 {
 	const dva_signal *g = s->signal;
 	size_t nin = xc->nin;
@@ -142,12 +144,12 @@ static int carry_each(const dva_session *s, dva_excitation *xc, const long *ch, 
 	int rc = 0;
 	for (size_t b = 0; b < nin && !rc; b++) {
 		for (size_t q = 0; q < nin; q++) {
-			xc->scale[q] = q == b;
-			xc->delay[q] = 0;
+			xc->scale[q] = q == b ? scale[b] : 0;
+			xc->delay[q] = q == b ? delay[b] : 0;
 		}
 		dva_xfer t;
 		dva_xfer_info ib;
-		dva_xfer_init(&t, g->data + (size_t)ch[b] * g->n, g->n, g->rate);
+		dva_xfer_init(&t, x[b], g->n, g->rate);
 		rc = dva_xfer_apply(&t, tf, data, one, &ib, e);
 		dva_xfer_free(&t);
 		if (rc)
@@ -163,6 +165,74 @@ static int carry_each(const dva_session *s, dva_excitation *xc, const long *ch, 
 	}
 	free(one);
 	return rc;
+}
+
+typedef struct cohdata {
+	double coh, decay;
+	const double *delay;
+} cohdata;
+
+static double coherence(void *data, size_t a, size_t b, double f)
+{
+	const cohdata *d = data;
+	return d->coh * exp(-d->decay * f * fabs(d->delay[a] - d->delay[b]));
+}
+
+/* The input channels of a signal that drives each input on its own: a
+ * signal at inputs (its floor channels, weights 1, no delay), or one channel
+ * at input under partially coherent inputs (the channel at the first input,
+ * seeded copies of its spectrum mixed to the coherence at the others, each
+ * with its load case's weight). *own holds what was made (free it). */
+typedef struct inputs {
+	const double *x[DVA_MAX_INPUTS];
+	double scale[DVA_MAX_INPUTS], delay[DVA_MAX_INPUTS];
+	double *own;
+} inputs;
+
+static int per_input(const dva_session *s, const dva_excitation *xc, long ch, inputs *in,
+                     dva_err *e)
+{
+	const dva_signal *g = s->signal;
+	memset(in, 0, sizeof *in);
+	if (g->at_inputs) {
+		long chs[DVA_MAX_INPUTS];
+		if (input_channels(s, xc, chs, e))
+			return -1;
+		for (size_t b = 0; b < xc->nin; b++) {
+			in->x[b] = g->data + (size_t)chs[b] * g->n;
+			in->scale[b] = 1;
+		}
+		return 0;
+	}
+	if (!s->motion)
+		return dva_err_set(e,
+		                   "partially coherent inputs are prescribed motions ('input node "
+		                   "ID,... motion'): with forces the transmissibility's reference "
+		                   "is the inputs' mean response, which does not split by input");
+	for (size_t b = 0; b < xc->nin; b++) {
+		in->scale[b] = xc->scale[b];
+		in->delay[b] = xc->delay[b];
+	}
+	in->own = malloc(xc->nin * g->n * sizeof *in->own);
+	if (!in->own)
+		return dva_err_set(e, "out of memory for %zu input channels", xc->nin);
+	cohdata cd = {s->lc_coh, s->lc_decay, in->delay};
+	if (dva_synth_coherent(g->data + (size_t)ch * g->n, g->n, g->rate, xc->nin, coherence, &cd,
+	                       s->lc_seed, in->own, e)) {
+		free(in->own);
+		in->own = NULL;
+		return -1;
+	}
+	for (size_t b = 0; b < xc->nin; b++)
+		in->x[b] = in->own + b * g->n;
+	return 0;
+}
+
+/* Whether the signal drives each input on its own (per_input). */
+static int each_input(const dva_session *s)
+{
+	const dva_signal *g = s->signal;
+	return g->at_inputs || (!g->at_output && s->lc_partial);
 }
 
 int dva_comfort_carry(const dva_session *s, const dva_absorber *a, size_t na, double **y,
@@ -200,10 +270,11 @@ int dva_comfort_carry(const dva_session *s, const dva_absorber *a, size_t na, do
 	}
 	tfdata d = {s->model, a, na, &xc, DVA_FRF_CUBIC};
 	int rc;
-	if (g->at_inputs) {
-		long chs[DVA_MAX_INPUTS];
-		rc = input_channels(s, &xc, chs, e) ||
-		     carry_each(s, &xc, chs, model_tf, &d, out, info, e);
+	if (each_input(s)) {
+		inputs in;
+		rc = per_input(s, &xc, ch, &in, e) ||
+		     carry_each(s, &xc, in.x, in.scale, in.delay, model_tf, &d, out, info, e);
+		free(in.own);
 	} else {
 		dva_xfer t;
 		dva_xfer_init(&t, x, g->n, g->rate);
@@ -270,15 +341,18 @@ int dva_comfort_seat(const dva_session *s, const dva_absorber *a, size_t na, dou
 		}
 		d.m.x = &xc;
 	}
-	long chs[DVA_MAX_INPUTS];
-	if (g->at_inputs && input_channels(s, &xc, chs, e))
+	inputs in = {0};
+	if (each_input(s) && per_input(s, &xc, ch, &in, e))
 		return -1;
 	double *out = malloc(g->n * sizeof *out);
-	if (!out)
+	if (!out) {
+		free(in.own);
 		return dva_err_set(e, "out of memory for %zu samples", g->n);
+	}
 	int rc;
-	if (g->at_inputs) {
-		rc = carry_each(s, &xc, chs, seat_tf, &d, out, info, e);
+	if (each_input(s)) {
+		rc = carry_each(s, &xc, in.x, in.scale, in.delay, seat_tf, &d, out, info, e);
+		free(in.own);
 	} else {
 		dva_xfer t;
 		dva_xfer_init(&t, g->data + (size_t)ch * g->n, g->n, g->rate);
@@ -327,6 +401,10 @@ int dva_comfort_estimator(const dva_session *s, dva_comfort_est *est, dva_err *e
 		    e, "the signal gives one channel per input (at inputs): the spectral estimate "
 		       "carries one input channel; judge such a signal with 'comfort' (time "
 		       "domain, every input)");
+	if (s->lc_partial)
+		return dva_err_set(e, "the inputs are partially coherent: the spectral estimate "
+		                      "takes them fully coherent; judge the design with 'comfort' "
+		                      "(time domain, every input)");
 	const double *x = g->data + (size_t)ch * g->n;
 	if (dva_comfort_check(x, g->n, g->rate, "signal", e))
 		return -1;

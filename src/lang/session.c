@@ -1219,6 +1219,10 @@ char *dva_session_script(const dva_session *s)
 				sb_printf(&b, s->lc == 2 ? " positions " : " delay ");
 				for (size_t i = 0; i < s->nin; i++)
 					sb_printf(&b, "%s%.17g", i ? "," : "", v2[i]);
+				if (s->lc_partial)
+					sb_printf(&b,
+					          " coherence %.17g coherence-decay %.17g seed %lu",
+					          s->lc_coh, s->lc_decay, s->lc_seed);
 			}
 			sb_printf(&b, "\n");
 		}

@@ -119,6 +119,11 @@ struct dva_session {
 	int lc;
 	double lc_scale[DVA_MAX_INPUTS], lc_delay[DVA_MAX_INPUTS], lc_pos[DVA_MAX_INPUTS];
 	double lc_speed;
+	/* partial coherence between the inputs, for comfort (lc_partial set):
+	 * gamma_ab(f) = lc_coh exp(-lc_decay f |T_a - T_b|), a seeded model */
+	int lc_partial;
+	double lc_coh, lc_decay;
+	unsigned long lc_seed;
 
 	/* frequency grid and band */
 	dva_grid grid;
