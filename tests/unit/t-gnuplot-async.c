@@ -4,7 +4,9 @@
  * dropped, never sent), the last one asked for is always drawn, an error
  * gnuplot reports about one comes back through dva_gp_pump, and a
  * synchronous draw waits for the redraw on its way and drops the queued one.
- * The stand-in logs the title of every script it receives, in order. */
+ * The stand-in logs the title of every script it receives, in order; like
+ * gnuplot's load of /dev/fd/3 it opens the script pipe anew (a blocking
+ * reader), since dva's own end of it is non-blocking. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,14 +28,14 @@ static const char fake[] =
     "  case \"$line\" in\n"
     "  \"load '/dev/fd/3'\")\n"
     "    plot=0; err=0\n"
-    "    while IFS= read -r l <&3; do\n"
+    "    while IFS= read -r l; do\n"
     "      [ \"$l\" = exit ] && break\n"
     "      case \"$l\" in\n"
     "      'print GPVAL_TERMINALS') echo 'dumb x11 png' ;;\n"
     "      'set title '*) plot=1; echo \"$l\" >>\"$FAKE_GP_LOG\" ;;\n"
     "      esac\n"
     "      case \"$l\" in *ERRME*) err=1 ;; esac\n"
-    "    done\n"
+    "    done </dev/fd/3\n"
     "    [ $plot = 1 ] && sleep 0.3\n"
     "    [ $err = 1 ] && echo '         line 0: ERRME is not a command' >&2\n"
     "    ;;\n"
