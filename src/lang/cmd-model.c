@@ -607,8 +607,8 @@ const dva_cmd_entry cmd_residual_damping_entry = {
     .summary = "damp the residual flexibility as the truncated modes' Rayleigh damping would",
     .help = "With stiffness-proportional (Rayleigh) damping C = B K the truncated modes' part of\n"
             "the receptance behaves as R / (1 + i w B) below them (their 2 zeta_j w_j = B w_j^2):\n"
-            "both solvers and the response plans (solve, peaks, plots, export, comfort, the\n"
-            "workbench) then use it; optimize and the design sweeps refuse it for now. B in s\n"
+            "both solvers and the plans (solve, peaks, plots, export, comfort, the workbench,\n"
+            "optimize and the design sweeps) then use it. B in s\n"
             "(zeta_j = B w_j / 2); 0 goes back to the undamped residual.\n"
             "Example: residual damping beta 2e-4",
     .args = resid_damping_args,

@@ -64,14 +64,6 @@ dva_plan *dva_design_plan(dva_ctx *c, const dva_dgrid *g, int band, const size_t
 dva_plan *dva_design_plan_loaded(dva_ctx *c, const dva_dgrid *g, int band, const size_t *cand,
                                  size_t nc, const double *sc, const double *ms, size_t ns)
 {
-	/* the design plans add the residual undamped: say so rather than answer
-	 * for another structure */
-	if (c->s->model->nr && c->s->model->resid_beta > 0) {
-		dva_fail(c, NULL,
-		         "optimize and the sweeps use the undamped residual: 'residual damping "
-		         "beta 0' first");
-		return NULL;
-	}
 	dva_plan_spec ps = {.model = c->s->model,
 	                    .x = &g->x,
 	                    .f_hz = band ? g->fb : g->f,
