@@ -181,14 +181,7 @@ static int exec_targets(dva_ctx *c)
 }
 
 static const dva_argspec targets_args[] = {
-    {.key = "band",
-     .type = ARG_NUM,
-     .dim = "Hz",
-     .lo = 0,
-     .hi = INFINITY,
-     .nmin = 2,
-     .nmax = 2,
-     .meta = "LO HI"},
+    DVA_ARG_BAND,
     {0},
 };
 
@@ -785,14 +778,7 @@ static const dva_argspec optimize_args[] = {
      .nmin = 1,
      .nmax = 8,
      .meta = "NAMES|all"},
-    {.key = "band",
-     .type = ARG_NUM,
-     .dim = "Hz",
-     .lo = 0,
-     .hi = INFINITY,
-     .nmin = 2,
-     .nmax = 2,
-     .meta = "LO HI"},
+    DVA_ARG_BAND,
     {.key = "objective", .type = ARG_CHOICE, .choices = "mean|peak|rms|comfort"},
     {.key = "vary", .type = ARG_WORD, .meta = "freq,zeta,mass,node"},
     {.key = "total-mass",

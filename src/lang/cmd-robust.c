@@ -458,14 +458,7 @@ out0:
 }
 
 static const dva_argspec robust_check_args[] = {
-    {.key = "band",
-     .type = ARG_NUM,
-     .dim = "Hz",
-     .lo = 0,
-     .hi = INFINITY,
-     .nmin = 2,
-     .nmax = 2,
-     .meta = "LO HI"},
+    DVA_ARG_BAND,
     {.key = "objective", .type = ARG_CHOICE, .choices = "mean|peak|rms"},
     {0},
 };

@@ -217,14 +217,7 @@ static int exec_solve(dva_ctx *c)
 }
 
 static const dva_argspec solve_args[] = {
-    {.key = "band",
-     .type = ARG_NUM,
-     .dim = "Hz",
-     .lo = 0,
-     .hi = INFINITY,
-     .nmin = 2,
-     .nmax = 2,
-     .meta = "LO HI"},
+    DVA_ARG_BAND,
     {0},
 };
 

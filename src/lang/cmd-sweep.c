@@ -943,15 +943,7 @@ static int exec_sweep_map(dva_ctx *c)
 }
 
 #define SWEEP_COMMON                                                                               \
-	{.key = "band",                                                                            \
-	 .type = ARG_NUM,                                                                          \
-	 .dim = "Hz",                                                                              \
-	 .lo = 0,                                                                                  \
-	 .hi = INFINITY,                                                                           \
-	 .nmin = 2,                                                                                \
-	 .nmax = 2,                                                                                \
-	 .meta = "LO HI"},                                                                         \
-	    {.key = "retune", .type = ARG_WORD, .meta = "RULE|optimize|none"},                     \
+	DVA_ARG_BAND, {.key = "retune", .type = ARG_WORD, .meta = "RULE|optimize|none"},           \
 	    {.key = "objective", .type = ARG_CHOICE, .choices = "mean|peak|rms"},                  \
 	    {.key = "outside", .type = ARG_WORD, .meta = "PCT|free"},                              \
 	    {.key = "seed", .type = ARG_INT, .lo = 0, .hi = 4e9, .meta = "S"},                     \

@@ -42,6 +42,13 @@ typedef struct dva_argspec {
 	const char *meta;    /* name of the value in usage: "HZ", "KG" */
 } dva_argspec;
 
+/* `band LO HI` (Hz), as the commands that report or design over a band take it */
+#define DVA_ARG_BAND                                                                               \
+	{                                                                                          \
+		.key = "band", .type = ARG_NUM, .dim = "Hz", .lo = 0, .hi = INFINITY, .nmin = 2,   \
+		.nmax = 2, .meta = "LO HI"                                                         \
+	}
+
 #define DVA_MAX_ARGS 24
 #define DVA_MAX_VALS 8
 
