@@ -188,25 +188,25 @@ dva_guard *dva_design_guard(dva_ctx *c, const dva_dgrid *g, double margin, const
 	return gd;
 }
 
+/* One limit's use under the signal: its largest value, the share of the limit. */
+static void signal_limit_line(dva_ctx *c, const char *name, const char *what, double use,
+                              double limit, const char *unit)
+{
+	dva_out(c->s, "%s under the signal (%s): at most %.4g %s, %.1f %% of the limit %.4g %s%s\n",
+	        name, what, use, unit, 100 * use / limit, limit, unit,
+	        use > limit * (1 + 1e-9) ? ": broken" : "");
+}
+
 void dva_design_report_limits(dva_ctx *c, const dva_opt_result *r)
 {
 	const dva_session *s = c->s;
 	if (s->limit_under && (s->limit_stroke > 0 || s->limit_force > 0)) {
 		const char *what = s->limit_under == 2 ? "rms" : "expected peak";
 		if (s->limit_stroke > 0)
-			dva_out(c->s,
-			        "stroke under the signal (%s): at most %.4g m, %.1f %% of the "
-			        "limit %.4g m%s\n",
-			        what, r->use.stroke, 100 * r->use.stroke / s->limit_stroke,
-			        s->limit_stroke,
-			        r->use.stroke > s->limit_stroke * (1 + 1e-9) ? ": broken" : "");
+			signal_limit_line(c, "stroke", what, r->use.stroke, s->limit_stroke, "m");
 		if (s->limit_force > 0)
-			dva_out(c->s,
-			        "spring force under the signal (%s): at most %.4g N, %.1f %% of "
-			        "the limit %.4g N%s\n",
-			        what, r->use.force, 100 * r->use.force / s->limit_force,
-			        s->limit_force,
-			        r->use.force > s->limit_force * (1 + 1e-9) ? ": broken" : "");
+			signal_limit_line(c, "spring force", what, r->use.force, s->limit_force,
+			                  "N");
 		return;
 	}
 	if (s->limit_stroke > 0)
