@@ -46,8 +46,8 @@ t "interpolate 0: refused naming the word" 'grep -q "interpolate" out && grep -q
 
 # ---- comfort from a signal through measured FRFs: the plate's FRFs (1.2 x 0.8 x 8 mm steel,
 # 2 %, its 12 analytic modes to 400 Hz summed in awk) at nodes 9, 17, 11 on lines DF apart
-plate() { # DF NF
-	awk -v pts="9 17 11" -v lo=0.5 -v df="$1" -v nf="$2" 'BEGIN { pi = atan2(0, -1); lx = 1.2; ly = 0.8; h = 0.008; E = 210e9; nu = 0.3; rho = 7850; z = 0.02
+plate_at() { # PTS LO DF NF
+	awk -v pts="$1" -v lo="$2" -v df="$3" -v nf="$4" 'BEGIN { pi = atan2(0, -1); lx = 1.2; ly = 0.8; h = 0.008; E = 210e9; nu = 0.3; rho = 7850; z = 0.02
 		D = E * h^3 / (12 * (1 - nu * nu)); M = rho * h * lx * ly / 4; np = split(pts, p, " ")
 		nj = 0
 		for (mm = 1; mm <= 20; mm++) for (nn = 1; nn <= 20; nn++) {
@@ -70,6 +70,9 @@ plate() { # DF NF
 					re += ph[j, a] * ph[j, b] * ar / d; im -= ph[j, a] * ph[j, b] * ai / d }
 				printf "%25.17E%25.17E%s", re, im, (k % 2 || k == nf - 1) ? "\n" : "" }
 			print "    -1" } }'
+}
+plate() { # DF NF: at nodes 9, 17, 11 from 0.5 Hz
+	plate_at "9 17 11" 0.5 "$1" "$2"
 }
 P='lx 1.2 ly 0.8 thickness 0.008 E 210e9 nu 0.3 rho 7850 zeta 0.02 nx 7 ny 5 fmax 400'
 ab='input node 9; output node 17; dva add a node 11 mass 0.8 freq 60 zeta 0.08'
@@ -174,31 +177,6 @@ t "noise of the coherence's size on H: the coupled |H|'s error over the band eps
 # ---- sweep n, total-mu and robust on measured FRFs, against the modal model they came from: the
 # plate's FRFs at nodes 18 (the centre, mode 1's antinode, where mode 2 has its nodal line), 9, 17
 # on 0.05 Hz lines 20 .. 100 Hz; the modal model on the same grid. M_1 = rho h lx ly / 4 = 15.072 kg.
-plate_at() { # PTS LO DF NF
-	awk -v pts="$1" -v lo="$2" -v df="$3" -v nf="$4" 'BEGIN { pi = atan2(0, -1); lx = 1.2; ly = 0.8; h = 0.008; E = 210e9; nu = 0.3; rho = 7850; z = 0.02
-		D = E * h^3 / (12 * (1 - nu * nu)); M = rho * h * lx * ly / 4; np = split(pts, p, " ")
-		nj = 0
-		for (mm = 1; mm <= 20; mm++) for (nn = 1; nn <= 20; nn++) {
-			w = pi * pi * (mm * mm / lx^2 + nn * nn / ly^2) * sqrt(D / (rho * h))
-			if (w / (2 * pi) <= 400) { nj++; wj[nj] = w
-				for (a = 1; a <= np; a++) { i = (p[a] - 1) % 7; j = int((p[a] - 1) / 7)
-					ph[nj, a] = sin(mm * pi * i / 6) * sin(nn * pi * j / 4) } } }
-		printf "    -1\n   164\n         1SI                            2\n  1.0000000000000000D+00  1.0000000000000000D+00  1.0000000000000000D+00\n  2.7315000000000000D+02\n    -1\n"
-		id = 0
-		for (a = 1; a <= np; a++) for (b = a; b <= np; b++) { id++
-			printf "    -1\n    58\nplate H%d,%d\nNONE\nNONE\nNONE\nNONE\n", p[a], p[b]
-			printf "%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", 4, id, 1, 0, "NONE", p[a], 3, "NONE", p[b], 3
-			printf "%10d%10d%10d%13.5E%13.5E%13.5E\n", 6, nf, 1, lo, df, 0
-			printf "%10d%5d%5d%5d %-20s %-20s\n", 18, 0, 0, 0, "Frequency", "Hz"
-			printf "%10d%5d%5d%5d %-20s %-20s\n", 8, 1, 0, 0, "Displacement", "m"
-			printf "%10d%5d%5d%5d %-20s %-20s\n", 13, 0, 1, 0, "Force", "N"
-			printf "%10d%5d%5d%5d %-20s %-20s\n", 0, 0, 0, 0, "NONE", "NONE"
-			for (k = 0; k < nf; k++) { f = lo + df * k; w = 2 * pi * f; re = 0; im = 0
-				for (j = 1; j <= nj; j++) { ar = wj[j]^2 - w * w; ai = 2 * z * wj[j] * w; d = M * (ar * ar + ai * ai)
-					re += ph[j, a] * ph[j, b] * ar / d; im -= ph[j, a] * ph[j, b] * ai / d }
-				printf "%25.17E%25.17E%s", re, im, (k % 2 || k == nf - 1) ? "\n" : "" }
-			print "    -1" } }'
-}
 plate_at "18 9 17" 20 0.05 1601 >c.unv
 M='freq 20 100 step 0.05'
 "$DVA" --no-tui -c "load frf c.unv; input node 9; output node 18; set format csv; sweep n 1,2,3 node 18 total-mu 0.05" >sf.out 2>&1
